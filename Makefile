@@ -5,7 +5,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: demo test emit check bench clean-venv
+.PHONY: demo test emit check bench clean-venv system-deps
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -15,10 +15,15 @@ $(VENV)/.installed: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install -e ".[test]"
 	touch $@
 
-demo: $(VENV)/.installed
+# The Debian packages the demo and the tests need (cross compiler, emulator, clang, ...): one script,
+# shared with .ci/run. As root it installs what is missing; otherwise it says what to install.
+system-deps:
+	bash scripts/system-deps.sh
+
+demo: system-deps $(VENV)/.installed
 	$(BIN)/symrep demo
 
-test: $(VENV)/.installed
+test: system-deps $(VENV)/.installed
 	$(BIN)/python -m pytest
 
 emit: $(VENV)/.installed
