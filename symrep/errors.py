@@ -18,13 +18,33 @@ class ModelError(SymrepError, ValueError):
         The value found (``None`` when the field is missing).
     source : str, optional
         File the field was read from.
+    message : str, optional
+        The whole message, when the ``field in source: rule`` form does not read well.
     """
 
-    def __init__(self, field, rule, value=None, source=None):
+    def __init__(self, field, rule, value=None, source=None, *, message=None):
         self.field, self.rule, self.value, self.source = field, rule, value, source
         where = f" in {source}" if source else ""
-        found = "" if value is None else f" (got {value!r})"
-        super().__init__(f"{field}{where}: {rule}{found}")
+        shown = repr(value)
+        found = "" if value is None else f" (got {shown if len(shown) <= 200 else shown[:197] + '...'})"
+        super().__init__(message or f"{field}{where}: {rule}{found}")
+        self.errors = [self]   # every problem of one load; see :meth:`combine`
+
+    @classmethod
+    def combine(cls, errors):
+        """One error carrying several: ``errors`` holds them all, ``str`` gives one per line.
+
+        ``field``, ``rule``, ``value`` and ``source`` are those of the first problem, so callers
+        that look at one field keep working.
+        """
+        flat = [e for error in errors for e in error.errors]
+        if len(flat) == 1:
+            return flat[0]
+        first = flat[0]
+        combined = cls(first.field, first.rule, first.value, first.source,
+                       message="\n".join(str(e) for e in flat))
+        combined.errors = flat
+        return combined
 
 
 class DomainError(SymrepError, ValueError):

@@ -31,9 +31,9 @@ def test_shipped_example_loads_with_exact_expressions():
 
 @pytest.mark.parametrize("old, new, field, rule", [
     ('g = "1.5 + 0.5*cos(x1)"', 'g = "1.5 + y"', "plant.g", "unknown names ['y']"),
-    ('g = "1.5 + 0.5*cos(x1)"', 'g = "__import__(1)"', "plant.g", "must be a SymPy expression"),
-    ('g = "1.5 + 0.5*cos(x1)"', 'g = "foo(x1)"', "plant.g", "parsing failed"),
-    ('f = "2*sin(x1) + 0.5*x2"', 'f = "2*sin(x1) +* x2"', "plant.f", "parsing failed"),
+    ('g = "1.5 + 0.5*cos(x1)"', 'g = "__import__(1)"', "plant.g", "unknown function '__import__'"),
+    ('g = "1.5 + 0.5*cos(x1)"', 'g = "foo(x1)"', "plant.g", "unknown function 'foo'"),
+    ('f = "2*sin(x1) + 0.5*x2"', 'f = "2*sin(x1) +* x2"', "plant.f", "not valid expression syntax"),
     ('f = "2*sin(x1) + 0.5*x2"', 'f = "x3"', "plant.f", "unknown names ['x3']"),
     ('x_d = "0.5*sin(pi*t)"', 'x_d = "0.5*sin(pi*x1)"', "reference.x_d", "unknown names ['x1']"),
     ('x_d = "0.5*sin(pi*t)"', 'x_d = "1/0"', "reference.x_d", "real and finite"),
@@ -51,12 +51,13 @@ def test_shipped_example_loads_with_exact_expressions():
 def test_bad_fields_are_named_with_their_valid_range(tmp_path, old, new, field, rule):
     with pytest.raises(ModelError) as caught:
         load_model(variant(tmp_path, old, new))
-    assert caught.value.field == field
-    assert rule in str(caught.value)
+    # one problem each, except the typo: its unknown key and the missing k_a are both reported
+    assert any(e.field == field and rule in str(e) for e in caught.value.errors), str(caught.value)
+    assert len(caught.value.errors) == (2 if "typo" in new else 1), str(caught.value)
 
 
 def test_unknown_constant_keys_are_refused(tmp_path):
-    with pytest.raises(ModelError, match=r"unknown keys \['k_extra'\]"):
+    with pytest.raises(ModelError, match=r"unknown key 'k_extra' in constants of .*variant.toml"):
         load_model(variant(tmp_path, "eps = 0.5", "eps = 0.5\nk_extra = 1.0"))
 
 

@@ -23,6 +23,9 @@ def available_models():
     return sorted(p.stem for p in DATA_DIR.glob("*.toml"))
 
 
+MAX_FILE_BYTES = 1_000_000   # a model file is small; a larger one is refused before parsing
+
+
 def resolve_model_path(name_or_path):
     """Return the TOML path for a shipped model name or an existing file path.
 
@@ -31,25 +34,72 @@ def resolve_model_path(name_or_path):
     ModelError
         If it is neither a shipped model nor a readable ``.toml`` file.
     """
-    candidate = Path(name_or_path)
-    if candidate.suffix == ".toml" or candidate.exists():
-        if not candidate.is_file():
-            raise ModelError("model", "must be a shipped model name or an existing .toml file", str(name_or_path))
+    shown = str(name_or_path)[:200]
+    try:
+        candidate = Path(name_or_path)
+        given = candidate.suffix == ".toml" or candidate.exists()
+        found = candidate.is_file() if given else (DATA_DIR / f"{name_or_path}.toml").is_file()
+    except (OSError, ValueError, TypeError) as exc:   # NUL in the name, name too long, ...
+        raise ModelError("model", f"must be a shipped model name or a readable .toml file "
+                         f"({type(exc).__name__})", shown) from None
+    if given and not found:
+        raise ModelError("model", "must be a shipped model name or an existing .toml file", shown)
+    if given:
         return candidate
-    shipped = DATA_DIR / f"{name_or_path}.toml"
-    if shipped.is_file():
-        return shipped
-    raise ModelError("model", f"must be one of {available_models()} or a path to a .toml file", str(name_or_path))
+    if found:
+        return DATA_DIR / f"{name_or_path}.toml"
+    raise ModelError("model", f"must be one of {available_models()} or a path to a .toml file", shown)
 
 
 def read_document(name_or_path):
-    """Parse a model's TOML into a dict; returns ``(document, path)``."""
+    """Parse a model's TOML into a dict; returns ``(document, path)``.
+
+    Every failure of reading or decoding (unreadable file, larger than :data:`MAX_FILE_BYTES`,
+    not UTF-8, invalid TOML, an integer too long to convert, nesting too deep) is a
+    :class:`ModelError` naming the file.
+    """
     path = resolve_model_path(name_or_path)
     try:
         with open(path, "rb") as handle:
-            return tomllib.load(handle), path
+            data = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ModelError("file", f"must be readable ({exc.strerror or type(exc).__name__})", None,
+                         str(path)) from None
+    if len(data) > MAX_FILE_BYTES:
+        raise ModelError("file", f"must be at most {MAX_FILE_BYTES} bytes", None, str(path))
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ModelError("file", f"must be UTF-8 text (invalid byte at offset {exc.start})", None,
+                         str(path)) from None
+    try:
+        return tomllib.loads(text), path
     except tomllib.TOMLDecodeError as exc:
-        raise ModelError("file", f"must be valid TOML ({exc})", None, str(path)) from exc
+        raise ModelError("file", f"must be valid TOML ({exc})", None, str(path)) from None
+    except ValueError as exc:   # e.g. an integer literal beyond Python's digit limit
+        raise ModelError("file", f"must be valid TOML with numbers of at most 4300 digits ({exc})"[:300],
+                         None, str(path)) from None
+    except (RecursionError, MemoryError):
+        raise ModelError("file", "must be valid TOML without deeply nested arrays or tables", None,
+                         str(path)) from None
+
+
+def parse_document(document, path):
+    """Validate a parsed TOML ``document`` read from ``path``; the ``[model] kind`` picks the parser.
+
+    Raises
+    ------
+    ModelError
+        Carrying every problem found (see :class:`symrep.models.fields.Problems`).
+    """
+    model = document.get("model")
+    if not isinstance(model, dict):
+        raise ModelError("model", "is required: a [model] table with name, kind, ...", None, str(path))
+    kind = model.get("kind")
+    parsers = _parsers()
+    if not isinstance(kind, str) or kind not in parsers:
+        raise ModelError("model.kind", f"must be one of {sorted(parsers)}", kind, str(path))
+    return parsers[kind](document, str(path))
 
 
 def load_model(name_or_path):
@@ -64,13 +114,11 @@ def load_model(name_or_path):
     -------
     object
         The validated model description, e.g. :class:`symrep.models.serial_chain.SerialChain`.
+
+    Raises
+    ------
+    ModelError
+        For any problem of the file (never another exception); ``errors`` lists them all.
     """
     document, path = read_document(name_or_path)
-    model = document.get("model")
-    if not isinstance(model, dict):
-        raise ModelError("model", "is required: a [model] table with name, kind, ...", None, str(path))
-    kind = model.get("kind")
-    parsers = _parsers()
-    if kind not in parsers:
-        raise ModelError("model.kind", f"must be one of {sorted(parsers)}", kind, str(path))
-    return parsers[kind](document, str(path))
+    return parse_document(document, path)

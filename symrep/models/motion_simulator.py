@@ -90,100 +90,136 @@ class MotionSimulator:
     path: str
 
 
-def _number(table, key, path, source, **bounds):
-    return fields.number(fields.require(table, key, f"{path}.{key}", source), f"{path}.{key}",
-                         source=source, **bounds)
+MAX_GRAVITY = 1e3        # m/s^2, |g_i|
+MAX_LENGTH = 1e3         # m: crank and rod lengths, |a_i|, |c_i|, centres of mass
+
+# table -> keys it may hold (refused otherwise, with a suggestion from VOCABULARY)
+KEYS = {
+    "": ("model", "geometry", "legs", "platform", "workspace"),
+    "model": ("name", "kind", "description", "source", "gravity"),
+    "geometry": ("crank_length", "rod_length"),
+    "legs[]": ("name", "c", "a", "branch", "theta1_center_deg", "crank", "rod", "friction"),
+    "legs[].crank": ("inertia", "mass", "com"),
+    "legs[].rod": ("mass", "com", "transverse_inertia", "axial_inertia"),
+    "legs[].friction": ("coulomb", "viscous"),
+    "platform": ("mass", "com", "inertia"),
+    "workspace": ("roll_deg", "pitch_deg"),
+}
+VOCABULARY = tuple(k for keys in KEYS.values() for k in keys)
 
 
-def _table(document, key, path, source):
-    value = fields.require(document, key, path, source)
-    if not isinstance(value, dict):
-        raise ModelError(path, "must be a table", value, source)
-    return value
+def _branch(value, path, source):
+    if isinstance(value, bool) or value not in (1, -1):
+        raise ModelError(path, "must be 1 or -1 (sign of theta_2 = +-acos(delta), eq. (8))", value, source)
+    return int(value)
 
 
-def _leg(table, path, source):
+def _leg(problems, table, path):
+    """One [[legs]] entry, or None (its problems recorded)."""
     if not isinstance(table, dict):
-        raise ModelError(path, "must be a table", table, source)
-    branch = fields.require(table, "branch", f"{path}.branch", source)
-    if isinstance(branch, bool) or branch not in (1, -1):
-        raise ModelError(f"{path}.branch", "must be 1 or -1 (sign of theta_2 = +-acos(delta), eq. (8))",
-                         branch, source)
-    crank = _table(table, "crank", f"{path}.crank", source)
-    rod = _table(table, "rod", f"{path}.rod", source)
-    friction = _table(table, "friction", f"{path}.friction", source)
-    p = f"{path}.crank"
-    r = f"{path}.rod"
-    f = f"{path}.friction"
-    return Leg(
-        name=fields.text(fields.require(table, "name", f"{path}.name", source), f"{path}.name", source),
-        c=fields.vector(fields.require(table, "c", f"{path}.c", source), f"{path}.c", 3, source),
-        a=fields.vector(fields.require(table, "a", f"{path}.a", source), f"{path}.a", 3, source),
-        branch=int(branch),
-        theta1_center_deg=_number(table, "theta1_center_deg", path, source),
-        crank=Crank(inertia=_number(crank, "inertia", p, source, minimum=0.0, strict=True),
-                    mass=_number(crank, "mass", p, source, minimum=0.0),
-                    com=_number(crank, "com", p, source, minimum=0.0)),
-        rod=Rod(mass=_number(rod, "mass", r, source, minimum=0.0),
-                com=_number(rod, "com", r, source, minimum=0.0),
-                transverse_inertia=_number(rod, "transverse_inertia", r, source, minimum=0.0),
-                axial_inertia=_number(rod, "axial_inertia", r, source, minimum=0.0, strict=True)),
-        friction=Friction(coulomb=_number(friction, "coulomb", f, source, minimum=0.0),
-                          viscous=_number(friction, "viscous", f, source, minimum=0.0)),
+        problems.add(ModelError(path, "must be a table", table, problems.source))
+        return None
+    problems.keys(table, KEYS["legs[]"], path, VOCABULARY)
+    get, number = problems.get, fields.number
+    crank = problems.table(table, "crank", f"{path}.crank", KEYS["legs[].crank"], VOCABULARY)
+    rod = problems.table(table, "rod", f"{path}.rod", KEYS["legs[].rod"], VOCABULARY)
+    friction = problems.table(table, "friction", f"{path}.friction", KEYS["legs[].friction"], VOCABULARY)
+    p, r, f = f"{path}.crank", f"{path}.rod", f"{path}.friction"
+    v = dict(
+        name=get(table, "name", f"{path}.name", fields.text),
+        c=get(table, "c", f"{path}.c", fields.vector, 3, maximum=MAX_LENGTH),
+        a=get(table, "a", f"{path}.a", fields.vector, 3, maximum=MAX_LENGTH),
+        branch=get(table, "branch", f"{path}.branch", _branch),
+        theta1_center_deg=get(table, "theta1_center_deg", f"{path}.theta1_center_deg", number,
+                              minimum=-360.0, maximum=360.0),
+        crank_inertia=get(crank, "inertia", f"{p}.inertia", number, minimum=0.0, strict=True),
+        crank_mass=get(crank, "mass", f"{p}.mass", number, minimum=0.0),
+        crank_com=get(crank, "com", f"{p}.com", number, minimum=0.0, maximum=MAX_LENGTH),
+        rod_mass=get(rod, "mass", f"{r}.mass", number, minimum=0.0),
+        rod_com=get(rod, "com", f"{r}.com", number, minimum=0.0, maximum=MAX_LENGTH),
+        transverse=get(rod, "transverse_inertia", f"{r}.transverse_inertia", number, minimum=0.0),
+        axial=get(rod, "axial_inertia", f"{r}.axial_inertia", number, minimum=0.0, strict=True),
+        coulomb=get(friction, "coulomb", f"{f}.coulomb", number, minimum=0.0),
+        viscous=get(friction, "viscous", f"{f}.viscous", number, minimum=0.0),
     )
+    if any(value is None for value in v.values()):
+        return None
+    return Leg(name=v["name"], c=v["c"], a=v["a"], branch=v["branch"],
+               theta1_center_deg=v["theta1_center_deg"],
+               crank=Crank(v["crank_inertia"], v["crank_mass"], v["crank_com"]),
+               rod=Rod(v["rod_mass"], v["rod_com"], v["transverse"], v["axial"]),
+               friction=Friction(v["coulomb"], v["viscous"]))
 
 
-def _range_deg(table, key, path, source):
-    value = fields.vector(fields.require(table, key, f"{path}.{key}", source), f"{path}.{key}", 2, source)
+def _range_deg(value, path, source):
+    value = fields.vector(value, path, 2, source)
     if not -90.0 < value[0] < value[1] < 90.0:
-        raise ModelError(f"{path}.{key}", "must be [low, high] degrees with -90 < low < high < 90",
-                         list(value), source)
+        raise ModelError(path, "must be [low, high] degrees with -90 < low < high < 90", list(value), source)
     return value
+
+
+def _leg_on_links(problems, legs, crank_length, rod_length):
+    """Cross-field rules of each leg: centres of mass on their links, inertia about the motor."""
+    source = problems.source
+    for i, leg in enumerate(legs):
+        if crank_length is not None and leg.crank.com > crank_length:
+            problems.add(ModelError(f"legs[{i}].crank.com", f"must lie on the crank: 0 <= com <= {crank_length:g}",
+                                    leg.crank.com, source))
+        if leg.crank.inertia < leg.crank.mass * leg.crank.com**2:
+            problems.add(ModelError(f"legs[{i}].crank.inertia",
+                                    f"must be >= mass * com^2 = {leg.crank.mass * leg.crank.com**2:g} kg m^2 "
+                                    "(the inertia about the motor axis includes the crank's own)",
+                                    leg.crank.inertia, source))
+        if rod_length is not None and leg.rod.com > rod_length:
+            problems.add(ModelError(f"legs[{i}].rod.com", f"must lie on the rod: 0 <= com <= {rod_length:g}",
+                                    leg.rod.com, source))
+    if len(legs) == 2 and legs[0].name == legs[1].name:
+        problems.add(ModelError("legs[].name", "must be unique", [leg.name for leg in legs], source))
 
 
 def parse_motion_simulator(document, source):
-    """Build a :class:`MotionSimulator` from a parsed TOML document, validating every field."""
-    model = _table(document, "model", "model", source)
-    geometry = _table(document, "geometry", "geometry", source)
-    crank_length = _number(geometry, "crank_length", "geometry", source, minimum=0.0, strict=True)
-    rod_length = _number(geometry, "rod_length", "geometry", source, minimum=0.0, strict=True)
-    legs_table = fields.require(document, "legs", "legs", source)
-    if not isinstance(legs_table, list) or len(legs_table) != 2:
-        raise ModelError("legs", "must be an array of exactly 2 tables ([[legs]]), one per motor",
-                         legs_table, source)
-    legs = tuple(_leg(t, f"legs[{i}]", source) for i, t in enumerate(legs_table))
-    for i, leg in enumerate(legs):
-        if leg.crank.com > crank_length:
-            raise ModelError(f"legs[{i}].crank.com", f"must lie on the crank: 0 <= com <= {crank_length:g}",
-                             leg.crank.com, source)
-        if leg.crank.inertia < leg.crank.mass * leg.crank.com**2:
-            raise ModelError(f"legs[{i}].crank.inertia",
-                             f"must be >= mass * com^2 = {leg.crank.mass * leg.crank.com**2:g} kg m^2 "
-                             "(the inertia about the motor axis includes the crank's own)",
-                             leg.crank.inertia, source)
-        if leg.rod.com > rod_length:
-            raise ModelError(f"legs[{i}].rod.com", f"must lie on the rod: 0 <= com <= {rod_length:g}",
-                             leg.rod.com, source)
-    if legs[0].name == legs[1].name:
-        raise ModelError("legs[].name", "must be unique", [leg.name for leg in legs], source)
-    platform_table = _table(document, "platform", "platform", source)
-    platform = Platform(
-        mass=_number(platform_table, "mass", "platform", source, minimum=0.0, strict=True),
-        com=fields.vector(fields.require(platform_table, "com", "platform.com", source),
-                          "platform.com", 3, source),
-        inertia=fields.inertia_tensor(fields.require(platform_table, "inertia", "platform.inertia", source),
-                                      "platform.inertia", source),
-    )
-    workspace = _table(document, "workspace", "workspace", source)
-    roll = _range_deg(workspace, "roll_deg", "workspace", source)
-    pitch = _range_deg(workspace, "pitch_deg", "workspace", source)
+    """Build a :class:`MotionSimulator` from a parsed TOML document, validating every field.
+
+    Raises
+    ------
+    ModelError
+        Carrying every problem found (``errors``), up to :data:`symrep.models.fields.LIMIT`.
+    """
+    problems = fields.Problems(source)
+    get, table = problems.get, problems.table
+    problems.keys(document, KEYS[""], "", VOCABULARY)
+    model = table(document, "model", "model", KEYS["model"], VOCABULARY)
+    geometry = table(document, "geometry", "geometry", KEYS["geometry"], VOCABULARY)
+    crank_length = get(geometry, "crank_length", "geometry.crank_length", fields.number,
+                       minimum=0.0, strict=True, maximum=MAX_LENGTH)
+    rod_length = get(geometry, "rod_length", "geometry.rod_length", fields.number,
+                     minimum=0.0, strict=True, maximum=MAX_LENGTH)
+    legs_table = problems.attempt(fields.require, document, "legs", "legs", source)
+    legs = None
+    if legs_table is not None:
+        if not isinstance(legs_table, list) or len(legs_table) != 2:
+            problems.add(ModelError("legs", "must be an array of exactly 2 tables ([[legs]]), one per motor",
+                                    legs_table if not isinstance(legs_table, list)
+                                    else f"{len(legs_table)} entries", source))
+        else:
+            legs = [_leg(problems, t, f"legs[{i}]") for i, t in enumerate(legs_table)]
+    if legs is not None:
+        _leg_on_links(problems, [leg for leg in legs if leg is not None], crank_length, rod_length)
+    platform_table = table(document, "platform", "platform", KEYS["platform"], VOCABULARY)
+    mass = get(platform_table, "mass", "platform.mass", fields.number, minimum=0.0, strict=True)
+    com = get(platform_table, "com", "platform.com", fields.vector, 3, maximum=MAX_LENGTH)
+    inertia = get(platform_table, "inertia", "platform.inertia", fields.inertia_tensor)
+    workspace = table(document, "workspace", "workspace", KEYS["workspace"], VOCABULARY)
+    roll = get(workspace, "roll_deg", "workspace.roll_deg", _range_deg)
+    pitch = get(workspace, "pitch_deg", "workspace.pitch_deg", _range_deg)
+    name = get(model, "name", "model.name", fields.identifier)
+    description = get(model, "description", "model.description", fields.text)
+    origin = get(model, "source", "model.source", fields.text)
+    gravity = get(model, "gravity", "model.gravity", fields.vector, 3, maximum=MAX_GRAVITY)
+    problems.raise_if_any()
     return MotionSimulator(
-        name=fields.text(fields.require(model, "name", "model.name", source), "model.name", source),
-        description=fields.text(fields.require(model, "description", "model.description", source),
-                                "model.description", source),
-        source=fields.text(fields.require(model, "source", "model.source", source), "model.source", source),
-        gravity=fields.vector(fields.require(model, "gravity", "model.gravity", source), "model.gravity", 3, source),
-        m=crank_length, n=rod_length, legs=legs, platform=platform,
+        name=name, description=description, source=origin, gravity=gravity,
+        m=crank_length, n=rod_length, legs=tuple(legs), platform=Platform(mass, com, inertia),
         roll_range=tuple(math.radians(x) for x in roll),
         pitch_range=tuple(math.radians(x) for x in pitch),
         path=str(source),

@@ -111,94 +111,141 @@ def state_symbols(n):
     return tuple(sp.Symbol(f"x{i}", real=True) for i in range(1, n + 1))
 
 
-def _integer(value, path, minimum, maximum, source):
+# table -> keys it may hold (refused otherwise, with a suggestion from VOCABULARY)
+KEYS = {
+    "": ("model", "plant", "reference", "controller", "constants", "simulation"),
+    "model": ("name", "kind", "description", "source"),
+    "plant": ("n", "g", "f", "region"),
+    "plant.region": ("lower", "upper"),
+    "reference": ("x_d", "period"),
+    "controller": ("kbar", "rate_hz"),
+    "constants": tuple(CONSTANTS),
+    "simulation": ("initial_state", "periods", "k_switch"),
+}
+VOCABULARY = tuple(k for keys in KEYS.values() for k in keys)
+
+
+def _integer(value, path, minimum, maximum, source=None):
     rule = f"must be an integer in [{minimum}, {maximum}]"
     if isinstance(value, bool) or not isinstance(value, int) or not minimum <= value <= maximum:
-        raise ModelError(path, rule, value, source)
+        raise ModelError(path, rule, value if not isinstance(value, int) or abs(value) < 10**12
+                         else "an integer of %d digits" % len(str(abs(value))), source)
     return value
 
 
-def _table(document, key, source):
-    table = fields.require(document, key, key, source)
-    if not isinstance(table, dict):
-        raise ModelError(key, "must be a table", table, source)
-    return table
-
-
-def _constants(table, source):
+def _constants(problems, table):
+    if table is None:
+        return None
     values = {}
     for name, (positive, meaning) in CONSTANTS.items():
-        path = f"constants.{name}"
-        values[name] = fields.number(fields.require(table, name, path, source), path,
-                                     minimum=0.0, strict=positive, source=source)
-    unknown = sorted(set(table) - set(CONSTANTS))
-    if unknown:
-        raise ModelError("constants", f"unknown keys {unknown}; allowed {sorted(CONSTANTS)}",
-                         None, source)
-    if values["g_u"] < values["g_l"]:
-        raise ModelError("constants.g_u", f"must be >= constants.g_l = {values['g_l']:g}",
-                         values["g_u"], source)
+        values[name] = problems.get(table, name, f"constants.{name}", fields.number,
+                                    minimum=0.0, strict=positive)
+    if values["g_u"] is not None and values["g_l"] is not None and values["g_u"] < values["g_l"]:
+        problems.add(ModelError("constants.g_u", f"must be >= constants.g_l = {values['g_l']:g}",
+                                values["g_u"], problems.source))
     return values
 
 
-def _region(table, n, source):
-    lower = fields.vector(fields.require(table, "lower", "plant.region.lower", source),
-                          "plant.region.lower", n, source)
-    upper = fields.vector(fields.require(table, "upper", "plant.region.upper", source),
-                          "plant.region.upper", n, source)
+def _region(problems, table, n):
+    if table is None or n is None:
+        return None, None
+    lower = problems.get(table, "lower", "plant.region.lower", fields.vector, n)
+    upper = problems.get(table, "upper", "plant.region.upper", fields.vector, n)
+    if lower is None or upper is None:
+        return None, None
     for i, (lo, hi) in enumerate(zip(lower, upper)):
         if not lo < hi:
-            raise ModelError(f"plant.region.upper[{i}]", f"must be > plant.region.lower[{i}] = {lo:g}",
-                             hi, source)
+            problems.add(ModelError(f"plant.region.upper[{i}]", f"must be > plant.region.lower[{i}] = {lo:g}",
+                                    hi, problems.source))
     return lower, upper
 
 
-def _timing(controller, period, source):
-    rate = fields.number(fields.require(controller, "rate_hz", "controller.rate_hz", source),
-                         "controller.rate_hz", minimum=0.0, strict=True, source=source)
+def _timing(problems, controller, period):
+    rate = problems.get(controller, "rate_hz", "controller.rate_hz", fields.number, minimum=0.0, strict=True)
+    if rate is None or period is None:
+        return None
     samples = period * rate
     if abs(samples - round(samples)) > 1e-9 * max(1.0, samples) or not 1 <= round(samples) <= MAX_BUFFER:
-        raise ModelError("controller.rate_hz", "must make reference.period * rate_hz an integer "
-                         f"number of samples in [1, {MAX_BUFFER}] (the delay-buffer length)",
-                         rate, source)
+        problems.add(ModelError("controller.rate_hz", "must make reference.period * rate_hz an integer "
+                                f"number of samples in [1, {MAX_BUFFER}] (the delay-buffer length)",
+                                rate, problems.source))
+        return None
     return rate
 
 
+def _nonvanishing_g(g, state, lower, upper, source):
+    """Refuse a degenerate plant: g identically zero, or zero at the centre of the region.
+
+    ``g(x) x^(n) = u - f(x)`` (1) needs ``g != 0`` (assumption 2: ``g >= g_l > 0`` on the region);
+    a g that vanishes makes ``x^(n)`` infinite (zoo) and every identity about (1) vacuous. The
+    value at the centre is computed exactly (rational point): nonzero there proves g is not
+    identically zero; zero there already breaks assumption 2.
+    """
+    rule = ("must not vanish: g(x) x^(n) + f(x) = u (1) needs g >= g_l > 0 on plant.region "
+            "(assumption 2)")
+    if g.is_zero:
+        raise ModelError("plant.g", rule + "; g is identically 0", sp.sstr(g), source)
+    if lower is None or upper is None:   # the region's own problem is reported already
+        return g
+    centre = {s: (sp.Rational(lo) + sp.Rational(hi)) / 2 for s, lo, hi in zip(state, lower, upper)}
+    value = g.xreplace(centre)
+    zero = value.is_zero
+    if zero is None:   # undecided by SymPy's assumptions: 30 significant digits decide
+        zero = abs(sp.N(value, 30)) < sp.Float("1e-25", 30)
+    if zero:
+        shown = ", ".join(f"{s} = {v}" for s, v in centre.items())
+        what = "g is identically 0" if sp.simplify(g) == 0 else f"g = 0 at the region centre ({shown})"
+        raise ModelError("plant.g", f"{rule}; {what}", sp.sstr(g), source)
+    return g
+
+
+def _expression(value, path, variables, source=None):
+    """:func:`parse_expression` in the argument order of :meth:`fields.Problems.get`."""
+    return parse_expression(value, variables, path, source)
+
+
 def parse_nonlinear_class(document, source):
-    """Build a :class:`NonlinearClassModel` from a parsed TOML document, validating every field."""
-    model = _table(document, "model", source)
-    plant = _table(document, "plant", source)
-    reference = _table(document, "reference", source)
-    controller = _table(document, "controller", source)
-    simulation = _table(document, "simulation", source)
-    n = _integer(fields.require(plant, "n", "plant.n", source), "plant.n", 2, MAX_ORDER, source)
-    state = state_symbols(n)
+    """Build a :class:`NonlinearClassModel` from a parsed TOML document, validating every field.
+
+    Raises
+    ------
+    ModelError
+        Carrying every problem found (``errors``), up to :data:`symrep.models.fields.LIMIT`.
+    """
+    problems = fields.Problems(source)
+    get = problems.get
+    problems.keys(document, KEYS[""], "", VOCABULARY)
+    tables = {key: problems.table(document, key, key, KEYS[key], VOCABULARY)
+              for key in ("model", "plant", "reference", "controller", "constants", "simulation")}
+    plant, reference, controller, simulation = (tables[k] for k in ("plant", "reference", "controller",
+                                                                    "simulation"))
+    n = get(plant, "n", "plant.n", _integer, 2, MAX_ORDER)
+    state = state_symbols(n) if n is not None else ()
     variables = {str(s): s for s in state}
     t = sp.Symbol("t", real=True)
-    g_text, f_text = (fields.require(plant, k, f"plant.{k}", source) for k in ("g", "f"))
-    g = parse_expression(g_text, variables, "plant.g", source)
-    f = parse_expression(f_text, variables, "plant.f", source)
-    x_d_text = fields.require(reference, "x_d", "reference.x_d", source)
-    x_d = parse_expression(x_d_text, {"t": t}, "reference.x_d", source)
-    period = fields.number(fields.require(reference, "period", "reference.period", source),
-                           "reference.period", minimum=0.0, strict=True, source=source)
-    kbar = fields.vector(fields.require(controller, "kbar", "controller.kbar", source),
-                         "controller.kbar", n - 1, source)
-    lower, upper = _region(fields.require(plant, "region", "plant.region", source), n, source)
-    initial = fields.vector(fields.require(simulation, "initial_state", "simulation.initial_state", source),
-                            "simulation.initial_state", n, source)
-    periods = _integer(fields.require(simulation, "periods", "simulation.periods", source),
-                       "simulation.periods", 2, 1000, source)
-    k_switch = fields.number(fields.require(simulation, "k_switch", "simulation.k_switch", source),
-                             "simulation.k_switch", minimum=0.0, strict=True, source=source)
+    g = get(plant, "g", "plant.g", _expression, variables) if n is not None else None
+    f = get(plant, "f", "plant.f", _expression, variables) if n is not None else None
+    x_d = get(reference, "x_d", "reference.x_d", _expression, {"t": t})
+    period = get(reference, "period", "reference.period", fields.number, minimum=0.0, strict=True)
+    kbar = get(controller, "kbar", "controller.kbar", fields.vector, n - 1) if n is not None else None
+    region = problems.table(plant, "region", "plant.region", KEYS["plant.region"], VOCABULARY)
+    lower, upper = _region(problems, region, n)
+    if g is not None:
+        g = problems.attempt(_nonvanishing_g, g, state, lower, upper, source)
+    initial = get(simulation, "initial_state", "simulation.initial_state", fields.vector, n) if n else None
+    periods = get(simulation, "periods", "simulation.periods", _integer, 2, 1000)
+    k_switch = get(simulation, "k_switch", "simulation.k_switch", fields.number, minimum=0.0, strict=True)
+    constants = _constants(problems, tables["constants"])
+    rate = _timing(problems, controller, period)
+    model = tables["model"]
+    name = get(model, "name", "model.name", fields.identifier)
+    description = get(model, "description", "model.description", fields.text)
+    origin = get(model, "source", "model.source", fields.text)
+    problems.raise_if_any()
     return NonlinearClassModel(
-        name=fields.text(fields.require(model, "name", "model.name", source), "model.name", source),
-        description=fields.text(fields.require(model, "description", "model.description", source),
-                                "model.description", source),
-        source=fields.text(fields.require(model, "source", "model.source", source), "model.source", source),
-        n=n, state=state, t=t, g=g, f=f, g_text=g_text, f_text=f_text, x_d=x_d, x_d_text=x_d_text,
-        period=period, kbar=kbar, constants=_constants(_table(document, "constants", source), source),
-        region_lower=lower, region_upper=upper, rate_hz=_timing(controller, period, source),
+        name=name, description=description, source=origin,
+        n=n, state=state, t=t, g=g, f=f, g_text=plant["g"], f_text=plant["f"], x_d=x_d,
+        x_d_text=reference["x_d"], period=period, kbar=kbar, constants=constants,
+        region_lower=lower, region_upper=upper, rate_hz=rate,
         initial_state=initial, periods=periods, k_switch=k_switch, path=str(source),
     )
-

@@ -57,23 +57,19 @@ class SerialChain:
         return len(self.joints)
 
 
-def _friction(table, path, source):
-    return Friction(
-        coulomb=fields.number(fields.require(table, "coulomb", f"{path}.coulomb", source),
-                              f"{path}.coulomb", minimum=0.0, source=source),
-        viscous=fields.number(fields.require(table, "viscous", f"{path}.viscous", source),
-                              f"{path}.viscous", minimum=0.0, source=source),
-    )
+MAX_JOINTS = 12           # joints of one chain (the symbolic dynamics grow fast with the count)
+MAX_GRAVITY = 1e3        # m/s^2, |g_i| (SI bound of model.gravity)
+MAX_LENGTH = 1e3         # m, |origin_xyz_i|, |com_i|
 
-
-def _link(table, path, source):
-    return Link(
-        mass=fields.number(fields.require(table, "mass", f"{path}.mass", source),
-                           f"{path}.mass", minimum=0.0, strict=True, source=source),
-        com=fields.vector(fields.require(table, "com", f"{path}.com", source), f"{path}.com", 3, source),
-        inertia=fields.inertia_tensor(fields.require(table, "inertia", f"{path}.inertia", source),
-                                      f"{path}.inertia", source),
-    )
+# table -> keys it may hold (refused otherwise, with a suggestion from VOCABULARY)
+KEYS = {
+    "": ("model", "joints"),
+    "model": ("name", "kind", "description", "source", "gravity"),
+    "joints[]": ("name", "type", "origin_xyz", "axis", "link", "friction"),
+    "joints[].link": ("mass", "com", "inertia"),
+    "joints[].friction": ("coulomb", "viscous"),
+}
+VOCABULARY = tuple(k for keys in KEYS.values() for k in keys)
 
 
 def _axis(value, path, source):
@@ -84,38 +80,69 @@ def _axis(value, path, source):
     return axis
 
 
-def parse_serial_chain(document, source):
-    """Build a :class:`SerialChain` from a parsed TOML document, validating every field."""
-    model = fields.require(document, "model", "model", source)
-    joints_table = fields.require(document, "joints", "joints", source)
-    if not isinstance(joints_table, list) or not joints_table:
-        raise ModelError("joints", "must be a non-empty array of tables ([[joints]])", joints_table, source)
-    joints = []
-    for i, jt in enumerate(joints_table):
-        path = f"joints[{i}]"
-        if not isinstance(jt, dict):
-            raise ModelError(path, "must be a table", jt, source)
-        jtype = fields.text(fields.require(jt, "type", f"{path}.type", source), f"{path}.type", source)
-        if jtype != "revolute":
-            raise ModelError(f"{path}.type", "must be 'revolute' (the only joint type supported)", jtype, source)
-        joints.append(RevoluteJoint(
-            name=fields.text(fields.require(jt, "name", f"{path}.name", source), f"{path}.name", source),
-            origin_xyz=fields.vector(fields.require(jt, "origin_xyz", f"{path}.origin_xyz", source),
-                                     f"{path}.origin_xyz", 3, source),
-            axis=_axis(fields.require(jt, "axis", f"{path}.axis", source), f"{path}.axis", source),
-            link=_link(fields.require(jt, "link", f"{path}.link", source), f"{path}.link", source),
-            friction=_friction(fields.require(jt, "friction", f"{path}.friction", source),
-                               f"{path}.friction", source),
-        ))
-    names = [j.name for j in joints]
-    if len(set(names)) != len(names):
-        raise ModelError("joints[].name", "must be unique", names, source)
-    return SerialChain(
-        name=fields.text(fields.require(model, "name", "model.name", source), "model.name", source),
-        description=fields.text(fields.require(model, "description", "model.description", source),
-                                "model.description", source),
-        source=fields.text(fields.require(model, "source", "model.source", source), "model.source", source),
-        gravity=fields.vector(fields.require(model, "gravity", "model.gravity", source), "model.gravity", 3, source),
-        joints=tuple(joints),
-        path=str(source),
+def _joint_type(value, path, source):
+    fields.text(value, path, source)
+    if value != "revolute":
+        raise ModelError(path, "must be 'revolute' (the only joint type supported)", value, source)
+    return value
+
+
+def _joint(problems, jt, path):
+    """One [[joints]] entry, or None (its problems recorded)."""
+    if not isinstance(jt, dict):
+        problems.add(ModelError(path, "must be a table", jt, problems.source))
+        return None
+    problems.keys(jt, KEYS["joints[]"], path, VOCABULARY)
+    get = problems.get
+    link = problems.table(jt, "link", f"{path}.link", KEYS["joints[].link"], VOCABULARY)
+    friction = problems.table(jt, "friction", f"{path}.friction", KEYS["joints[].friction"], VOCABULARY)
+    values = dict(
+        name=get(jt, "name", f"{path}.name", fields.text),
+        jtype=get(jt, "type", f"{path}.type", _joint_type),
+        origin_xyz=get(jt, "origin_xyz", f"{path}.origin_xyz", fields.vector, 3, maximum=MAX_LENGTH),
+        axis=get(jt, "axis", f"{path}.axis", _axis),
+        mass=get(link, "mass", f"{path}.link.mass", fields.number, minimum=0.0, strict=True),
+        com=get(link, "com", f"{path}.link.com", fields.vector, 3, maximum=MAX_LENGTH),
+        inertia=get(link, "inertia", f"{path}.link.inertia", fields.inertia_tensor),
+        coulomb=get(friction, "coulomb", f"{path}.friction.coulomb", fields.number, minimum=0.0),
+        viscous=get(friction, "viscous", f"{path}.friction.viscous", fields.number, minimum=0.0),
     )
+    if any(v is None for v in values.values()):
+        return None
+    return RevoluteJoint(name=values["name"], origin_xyz=values["origin_xyz"], axis=values["axis"],
+                         link=Link(values["mass"], values["com"], values["inertia"]),
+                         friction=Friction(values["coulomb"], values["viscous"]))
+
+
+def parse_serial_chain(document, source):
+    """Build a :class:`SerialChain` from a parsed TOML document, validating every field.
+
+    Raises
+    ------
+    ModelError
+        Carrying every problem found (``errors``), up to :data:`symrep.models.fields.LIMIT`.
+    """
+    problems = fields.Problems(source)
+    problems.keys(document, KEYS[""], "", VOCABULARY)
+    model = problems.table(document, "model", "model", KEYS["model"], VOCABULARY)
+    joints_table = problems.attempt(fields.require, document, "joints", "joints", source)
+    joints = None
+    if joints_table is not None:
+        if not isinstance(joints_table, list) or not 1 <= len(joints_table) <= MAX_JOINTS:
+            problems.add(ModelError("joints", f"must be an array of 1 to {MAX_JOINTS} tables ([[joints]])",
+                                    joints_table if not isinstance(joints_table, list)
+                                    else f"{len(joints_table)} entries", source))
+        else:
+            joints = [_joint(problems, jt, f"joints[{i}]") for i, jt in enumerate(joints_table)]
+    get = problems.get
+    name = get(model, "name", "model.name", fields.identifier)
+    description = get(model, "description", "model.description", fields.text)
+    origin = get(model, "source", "model.source", fields.text)
+    gravity = get(model, "gravity", "model.gravity", fields.vector, 3, maximum=MAX_GRAVITY)
+    if joints is not None and None not in joints:
+        names = [j.name for j in joints]
+        if len(set(names)) != len(names):
+            problems.add(ModelError("joints[].name", "must be unique", names, source))
+    problems.raise_if_any()
+    return SerialChain(name=name, description=description, source=origin, gravity=gravity,
+                       joints=tuple(joints), path=str(source))
