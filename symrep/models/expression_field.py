@@ -18,6 +18,7 @@ once: its exponent is not a literal).
 """
 
 import ast
+import warnings
 from fractions import Fraction
 
 import sympy as sp
@@ -39,6 +40,9 @@ MAX_LITERAL = 10**9        # |numeric literal| (a nonzero one is also >= 1/MAX_L
 MAX_EXPONENT = 32          # p/q exponent: |p| <= 32 and 1 <= q <= 32, also after SymPy combines powers
 MAX_NUMBER_BITS = 1024     # bits of numerator + denominator of any number computed while building
 
+# The text may hold only these characters (so no comment, string, newline, quote or ';' can ride
+# along into the documentation the code generators print), and never '/*' or '*/'.
+_CHARACTERS = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_+-*/()., ")
 _OPERATORS = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
               ast.Mult: lambda a, b: a * b, ast.Div: lambda a, b: a / b}
 _SYMBOLS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**",
@@ -169,8 +173,15 @@ def _depth(node):
 
 def _tree(text):
     """``ast.parse`` in eval mode, with its own failures as refusals; size and depth bounded."""
+    bad = next((c for c in text if c not in _CHARACTERS), None)
+    if bad is not None:
+        raise _Refused(f"character {bad!r} is not allowed (letters, digits, _ + - * / ( ) . , space)")
+    if "/*" in text or "*/" in text:
+        raise _Refused("'/*' and '*/' are not allowed")
     try:
-        tree = ast.parse(text, mode="eval")
+        with warnings.catch_warnings():   # "invalid decimal literal" and the like: refused below
+            warnings.simplefilter("ignore")
+            tree = ast.parse(text, mode="eval")
     except SyntaxError as exc:
         raise _Refused(f"not valid expression syntax ({exc.msg})") from None
     except (ValueError, RecursionError, MemoryError) as exc:  # null bytes, too deeply nested
