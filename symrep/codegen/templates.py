@@ -1,12 +1,82 @@
 """The Jinja environment over the top-level ``templates/`` folder (StrictUndefined: a missing
-template variable is an error, never an empty string in generated code)."""
+template variable is an error, never an empty string in generated code), and the filters through
+which every piece of free text reaches generated files.
 
+Free text (a model's description, its file name, port descriptions, parameter reprs, anything a
+model file can influence) is untrusted: written as is into a C comment, ``*/ int x = 42; /*``
+would become live code. Every template prints such text through ``|c_comment``, which keeps it
+inert in a C block comment, a Makefile comment and a C string literal alike.
+"""
+
+import re
 from functools import lru_cache
 from pathlib import Path
 
 import jinja2
 
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
+
+# Longest free text kept in one comment; longer text is cut and ends in COMMENT_ELLIPSIS.
+COMMENT_MAX_LENGTH = 200
+COMMENT_ELLIPSIS = "..."
+_HEADER_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\.h")
+
+
+def c_comment(text, max_length=COMMENT_MAX_LENGTH):
+    """``text`` made inert inside a C comment, a Makefile comment or a C string literal.
+
+    Kept: printable ASCII (0x20-0x7e) except the backslash and the double quote. Everything else
+    becomes one space (newline, tab, other control characters) or ``?`` (non-ASCII). Then the
+    comment delimiters ``*/`` and ``/*`` are split by a space, and ``??`` (the start of every C99
+    trigraph, e.g. ``??/`` = backslash) becomes ``? ?``, repeatedly until none is left. Finally
+    the text is cut to ``max_length`` characters (ellipsis included).
+
+    Parameters
+    ----------
+    text : object
+        Converted with ``str``.
+    max_length : int
+        Length cap of the result, >= len(COMMENT_ELLIPSIS).
+
+    Returns
+    -------
+    str
+        One line of safe text.
+    """
+    chars = []
+    for ch in str(text):
+        if ch in "\\":
+            chars.append("/")
+        elif ch == '"':
+            chars.append("'")
+        elif " " <= ch <= "~":
+            chars.append(ch)
+        elif ch.isspace() or ord(ch) < 0x20 or ord(ch) == 0x7f:
+            chars.append(" ")
+        else:
+            chars.append("?")
+    result = "".join(chars)
+    if len(result) > max_length:
+        result = result[:max_length - len(COMMENT_ELLIPSIS)] + COMMENT_ELLIPSIS
+    previous = None
+    while previous != result:
+        previous = result
+        result = result.replace("*/", "* /").replace("/*", "/ *").replace("??", "? ?")
+    # Splitting can lengthen the text by a few characters; cut again (cutting never creates a
+    # delimiter, since it only removes a suffix).
+    if len(result) > max_length:
+        result = result[:max_length - len(COMMENT_ELLIPSIS)] + COMMENT_ELLIPSIS
+    return result
+
+
+def c_header_name(name):
+    """``name`` unchanged if it is a plain header file name (``identifier.h``), else ValueError.
+
+    Header names go inside ``#include "..."``, where no escaping exists, so they are checked.
+    """
+    if not isinstance(name, str) or not _HEADER_NAME.fullmatch(name):
+        raise ValueError(f"header name {name!r} must match {_HEADER_NAME.pattern}")
+    return name
 
 
 @lru_cache(maxsize=None)
@@ -15,7 +85,7 @@ def environment():
     if not TEMPLATE_DIR.is_dir():
         raise FileNotFoundError(f"templates folder not found at {TEMPLATE_DIR} "
                                 "(symrep must be installed editable from its source tree)")
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
@@ -23,6 +93,9 @@ def environment():
         lstrip_blocks=True,
         autoescape=False,
     )
+    env.filters["c_comment"] = c_comment
+    env.filters["c_header_name"] = c_header_name
+    return env
 
 
 def render(template_name, **context):
