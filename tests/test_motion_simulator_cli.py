@@ -25,9 +25,9 @@ def test_ik_json_is_the_documented_document():
     assert doc["theta1"] == solution.theta1.tolist() and doc["theta3"] == solution.theta3.tolist()
 
 
-def test_ik_unreachable_exits_non_zero_with_the_leg_and_condition():
+def test_ik_unreachable_exits_3_with_the_leg_and_condition():
     run = symrep("ik", "--roll", "0", "--pitch", "0", "--config", "motion_simulator_printed_c2")
-    assert run.returncode == 2 and "leg 2 (leg2): |p_2y / n| <= 1" in run.stderr
+    assert run.returncode == 3 and "leg 2 (leg2): |p_2y / n| <= 1" in run.stderr
 
 
 def test_fk_inverts_ik_from_the_command_line():

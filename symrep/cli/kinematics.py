@@ -14,7 +14,7 @@ OUT = Path(__file__).resolve().parents[2] / "out" / "motion_simulator"
 def register(subparsers):
     ik = subparsers.add_parser("ik", help="motion simulator: joint angles of both legs for a pose",
                                description="Inverse kinematics (6), (8), (11) of the seed 001 motion "
-                               "simulator. Exits 2 with the per-leg reason when the pose is unreachable.")
+                               "simulator. Exits 3 with the per-leg reason when the pose is unreachable.")
     ik.add_argument("--roll", type=float, required=True, help="roll psi about x (rad, or deg with --degrees)")
     ik.add_argument("--pitch", type=float, required=True, help="pitch phi about y")
     _common(ik)

@@ -1,11 +1,19 @@
-"""Entry point of the ``symrep`` console script."""
+"""Entry point of the ``symrep`` console script.
+
+Exit codes (README.md, "Exit codes"): 0 ok; 1 a check or assumption not proved; 2 usage or invalid
+model (also an output place that cannot be written); 3 domain (e.g. an unreachable pose);
+130 interrupted (Ctrl-C). Anything a user can cause ends in one line per problem on stderr,
+never a traceback.
+"""
 
 import argparse
 import importlib
 import sys
 
 from symrep import __version__
-from symrep.errors import SymrepError
+from symrep.errors import DomainError, SymrepError
+
+EXIT_OK, EXIT_NOT_PROVED, EXIT_USAGE, EXIT_DOMAIN, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 # Each module exposes ``register(subparsers)``; its parser sets ``run=callable(args) -> int``.
 COMMAND_MODULES = [
@@ -24,7 +32,9 @@ def build_parser():
     """The argument parser with every verb registered."""
     parser = argparse.ArgumentParser(
         prog="symrep",
-        description="Derive, prove and emit the models and controllers of three control papers.")
+        description="Derive, prove and emit the models and controllers of three control papers.",
+        epilog="exit codes: 0 ok, 1 a check or assumption not proved, 2 usage or invalid model, "
+               "3 domain (e.g. unreachable pose), 130 interrupted")
     parser.add_argument("--version", action="version", version=f"symrep {__version__}")
     subparsers = parser.add_subparsers(title="verbs", metavar="VERB", required=True)
     for module in COMMAND_MODULES:
@@ -32,15 +42,45 @@ def build_parser():
     return parser
 
 
+def error_lines(exc):
+    """The lines printed for a symrep error: one per problem when it carries several (``errors``)."""
+    problems = getattr(exc, "errors", None)
+    if isinstance(problems, (list, tuple)) and problems:
+        return [str(p) for p in problems]
+    return [str(exc)]
+
+
+def _os_error_line(exc):
+    where = exc.filename if exc.filename is not None else ""
+    reason = exc.strerror or exc.__class__.__name__
+    return f"{where}: {reason}" if where else reason
+
+
+def _fail(lines, code):
+    for line in lines:
+        # One line per problem: a newline inside a message would look like a second problem.
+        print("symrep: error: " + " ".join(str(line).split()), file=sys.stderr)
+    return code
+
+
 def main(argv=None):
-    """Parse ``argv`` and run the verb; returns the process exit code."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    """Parse ``argv`` and run the verb; returns the process exit code (see the module docstring)."""
     try:
+        parser = build_parser()
+        args = parser.parse_args(argv)   # usage errors: argparse prints one line and exits 2
         return int(args.run(args) or 0)
+    except KeyboardInterrupt:
+        print("symrep: interrupted; nothing written", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except DomainError as exc:
+        return _fail(error_lines(exc), EXIT_DOMAIN)
     except SymrepError as exc:
-        print(f"symrep: error: {exc}", file=sys.stderr)
-        return 2
+        return _fail(error_lines(exc), EXIT_USAGE)
+    except OSError as exc:
+        # E.g. an output place that is read-only or vanished mid-run: the user's to fix.
+        return _fail([_os_error_line(exc)], EXIT_USAGE)
+    except RecursionError:
+        return _fail(["input nested too deeply to process"], EXIT_USAGE)
 
 
 if __name__ == "__main__":

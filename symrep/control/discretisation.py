@@ -4,6 +4,11 @@ The discrete plant is kept in the paper's form (1): ``G_s(z^-1) = z^-d B(z^-1) /
 ``A(0) = 1`` and ``B(0) != 0``. Coefficients are SymPy expressions (exact: rationals, or exp/cos/sin
 of rationals from the ZOH), so that identities about the feedforward built from them can be proved
 exactly; numbers are taken only when a ``control.TransferFunction`` is asked for.
+
+Inputs are bounded so that no input can make the exact algebra run for ever: polynomials of degree
+at most :data:`MAX_DEGREE` (num, den, and the delay counted in num's leading zeros), sampling
+periods in [:data:`DT_MIN`, :data:`DT_MAX`] seconds (beyond them exp(p dt) of any realistic pole
+under- or overflows and the exact exponentials grow without use).
 """
 
 from dataclasses import dataclass
@@ -16,6 +21,12 @@ from symrep.errors import SymrepError
 
 s, z, w = sp.symbols("s z w")   # w stands for z^-1 in the polynomials A, B
 T = sp.Symbol("T", positive=True)
+
+# Highest polynomial degree (plant order) accepted; exact root finding and the Bezout identity of
+# the feedforward grow quickly beyond it.
+MAX_DEGREE = 12
+DT_MIN = 1e-9   # s
+DT_MAX = 1e3    # s
 
 
 def exact_number(value, field):
@@ -105,7 +116,9 @@ def discrete_plant(num, den, dt, delay=None):
     delay : int, optional
         Explicit d >= 0 (then ``num`` has no leading zeros for it).
     """
-    dt = _positive(dt, "dt")
+    dt = sampling_period(dt)
+    _degree_at_most(num, "num")
+    _degree_at_most(den, "den")
     num = [exact_number(c, f"num[{i}]") for i, c in enumerate(num)]
     den = [exact_number(c, f"den[{i}]") for i, c in enumerate(den)]
     if not den or den[0] == 0:
@@ -124,6 +137,21 @@ def discrete_plant(num, den, dt, delay=None):
     a0 = den[0]
     return DiscretePlant(tuple(c / a0 for c in num),
                          tuple(c / a0 for c in den), int(delay), dt)
+
+
+def _degree_at_most(coefficients, field):
+    if len(coefficients) - 1 > MAX_DEGREE:
+        raise SymrepError(f"{field}: degree must be <= {MAX_DEGREE}, i.e. at most {MAX_DEGREE + 1} "
+                          f"coefficients (got {len(coefficients)})")
+
+
+def sampling_period(value, field="dt"):
+    """``value`` as a float sampling period in [DT_MIN, DT_MAX] s, else SymrepError naming the range."""
+    number = _positive(value, field)
+    if not DT_MIN <= number <= DT_MAX:
+        raise SymrepError(f"{field}: must be a sampling period in [{DT_MIN:g}, {DT_MAX:g}] s "
+                          f"(got {value!r})")
+    return number
 
 
 def _positive(value, field):
@@ -220,7 +248,7 @@ def zoh_discretise(G, dt, parameters=None):
     symbolic : sympy.Expr
         The ZOH equivalent in ``z``, ``T`` and the parameters, before substitution.
     """
-    dt_exact = exact_number(_positive(dt, "dt"), "dt")
+    dt_exact = exact_number(sampling_period(dt), "dt")
     symbolic = zoh_symbolic(G)
     values = {sym: exact_number(v, str(sym)) for sym, v in (parameters or {}).items()}
     free = sp.sympify(G).free_symbols - {s} - set(values)
@@ -277,6 +305,8 @@ def _deflate(desc, root):
 
 def continuous_plant(num, den):
     """``G(s)`` from coefficient lists in *descending* powers of s (control's convention)."""
+    _degree_at_most(num, "num")
+    _degree_at_most(den, "den")
     num = [exact_number(c, f"num[{i}]") for i, c in enumerate(num)]
     den = [exact_number(c, f"den[{i}]") for i, c in enumerate(den)]
     if not den or all(c == 0 for c in den):
