@@ -1,5 +1,7 @@
 """The codegen core on small hand-made specs: CasADi translation, C lowering, status codes."""
 
+import json
+
 import casadi as ca
 import numpy as np
 import pytest
@@ -98,13 +100,18 @@ def test_spec_validation_names_the_problem():
         DomainCondition(x, "SYMREP_ERR_NOPE", "x")
 
 
+def _with_manifest(files):
+    listed = sorted([*files, "manifest.json"])
+    return {**files, "manifest.json": json.dumps({"generator": {"symrep": "test"}, "files": listed})}
+
+
 def test_write_tree_is_atomic_and_removes_stale_owned_files(tmp_path):
-    write_tree({"c/a.c": "int a;\n", "casadi/f.casadi": b"x"}, tmp_path)
+    write_tree(_with_manifest({"c/a.c": "int a;\n", "casadi/f.casadi": b"x"}), tmp_path)
     (tmp_path / "build").mkdir()
     (tmp_path / "build" / "keep.o").write_bytes(b"o")
-    removed = write_tree({"c/b.c": "int b;\n"}, tmp_path)
+    removed = write_tree(_with_manifest({"c/b.c": "int b;\n"}), tmp_path)
     assert removed == ["c/a.c", "casadi/f.casadi"]
-    assert read_tree(tmp_path) == {"c/b.c": b"int b;\n"}
+    assert set(read_tree(tmp_path)) == {"c/b.c", "manifest.json"}
     assert (tmp_path / "build" / "keep.o").exists()
 
 

@@ -51,5 +51,5 @@ def render_tree(units, progress=None):
         units_lowered.append((unit, lowered))
         if progress is not None:
             progress(unit.name)
-    files["manifest.json"] = manifest_text(units_lowered)
+    files["manifest.json"] = manifest_text(units_lowered, [*files, "manifest.json"])
     return files

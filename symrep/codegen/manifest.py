@@ -27,9 +27,14 @@ def function_entry(unit, lowered):
     }
 
 
-def manifest_text(units_lowered):
-    """The manifest as deterministic JSON text, from ``[(unit, [LoweredFunction])]``."""
+def manifest_text(units_lowered, files=()):
+    """The manifest as deterministic JSON text, from ``[(unit, [LoweredFunction])]``.
+
+    ``files`` are the relative paths of every file of the tree: the list symrep reads back on the
+    next emit to know which files in the folder are its own (symrep.codegen.files).
+    """
     document = {
+        "files": sorted(set(files)),
         "generator": {"symrep": __version__, "sympy": sympy.__version__, "casadi": casadi.__version__},
         "status_codes": {s.name: {"value": s.value, "meaning": s.meaning} for s in STATUSES},
         "models": {unit.model: {"origin": unit.origin, "parameters": unit.parameters}
