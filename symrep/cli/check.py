@@ -4,7 +4,7 @@ import fnmatch
 
 from rich.table import Table
 
-from symrep.cli.output import print_json, progress_bar, stdout
+from symrep.cli.output import add_budget_argument, print_json, progress_bar, stdout
 from symrep.proofs.catalog import all_obligations
 from symrep.proofs.obligation import PASSING, discharge
 
@@ -12,11 +12,13 @@ from symrep.proofs.obligation import PASSING, discharge
 def register(subparsers):
     parser = subparsers.add_parser("check", help="run the proof obligations (exact symbolic checks)",
                                    description="Run every proof obligation; exit 1 if any is not "
-                                   "proved (errata confirmed wrong count as passing).")
+                                   "proved (errata confirmed wrong count as passing; an obligation "
+                                   "past its --budget is undecided and does not pass).")
     parser.add_argument("--model", action="append", metavar="MODEL",
                         help="only this model (shipped name or TOML path); repeatable")
     parser.add_argument("--name", metavar="PATTERN", help="only obligations whose name matches (glob)")
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
+    add_budget_argument(parser, "per obligation")
     parser.set_defaults(run=run)
 
 
@@ -27,7 +29,7 @@ def run(args):
     results = []
     with progress_bar("proof obligations", len(obligations)) as advance:
         for obligation in obligations:
-            results.append(discharge(obligation))
+            results.append(discharge(obligation, args.budget))
             advance(f"{obligation.model}/{obligation.name}")
     if args.json:
         print_json([r.as_json() for r in results])

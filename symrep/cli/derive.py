@@ -4,8 +4,9 @@ import importlib
 
 import sympy as sp
 
-from symrep.cli.output import print_json, stdout
+from symrep.cli.output import add_budget_argument, print_json, stdout, stderr
 from symrep.models import load_model
+from symrep.proofs.obligation import BudgetExceeded, time_budget
 
 # model kind -> module exposing ``describe(model_ref) -> dict[str, sympy object]``
 DESCRIBERS = {
@@ -23,13 +24,19 @@ def register(subparsers):
     parser.add_argument("model", help="shipped model name or path to a TOML file")
     parser.add_argument("--numeric", action="store_true", help="substitute the parameter values")
     parser.add_argument("--json", action="store_true", help="print as JSON (expressions as strings)")
+    add_budget_argument(parser, "of the derivation")
     parser.set_defaults(run=run)
 
 
 def run(args):
     model = load_model(args.model)
     module = importlib.import_module(DESCRIBERS[model.kind])
-    quantities, parameters = module.describe(args.model, numeric=args.numeric)
+    try:
+        with time_budget(args.budget):
+            quantities, parameters = module.describe(args.model, numeric=args.numeric)
+    except BudgetExceeded as exc:
+        stderr.print(f"symrep: derive {model.name}: undecided ({exc})", markup=False, highlight=False)
+        return 1
     if args.json:
         print_json({"model": model.name, "kind": model.kind, "parameters": parameters,
                     "quantities": {k: sp.sstr(v) for k, v in quantities.items()}})

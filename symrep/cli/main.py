@@ -56,6 +56,17 @@ def _os_error_line(exc):
     return f"{where}: {reason}" if where else reason
 
 
+def _raised_by_the_toml_parser(exc):
+    """True when ``exc`` was raised inside tomllib (a model file it cannot read: not UTF-8, or an
+    integer beyond Python's digit limit), whatever the model loader did with it."""
+    frame = exc.__traceback__
+    while frame is not None:
+        if frame.tb_frame.f_globals.get("__name__", "").startswith("tomllib"):
+            return True
+        frame = frame.tb_next
+    return False
+
+
 def _fail(lines, code):
     for line in lines:
         # One line per problem: a newline inside a message would look like a second problem.
@@ -81,6 +92,10 @@ def main(argv=None):
         return _fail([_os_error_line(exc)], EXIT_USAGE)
     except RecursionError:
         return _fail(["input nested too deeply to process"], EXIT_USAGE)
+    except ValueError as exc:
+        if not _raised_by_the_toml_parser(exc):
+            raise   # a bug, not an input: keep the traceback
+        return _fail([f"model file is not readable TOML: {exc}"], EXIT_USAGE)
 
 
 if __name__ == "__main__":

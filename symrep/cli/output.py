@@ -1,6 +1,8 @@
 """Shared CLI output: JSON on stdout, tables and progress bars on stderr (so --json stays clean)."""
 
+import argparse
 import json
+import math
 import sys
 from contextlib import contextmanager
 
@@ -28,3 +30,20 @@ def progress_bar(description, total):
             progress.update(task, advance=1, label=label)
 
         yield advance
+
+
+def add_budget_argument(parser, what):
+    """``--budget SECONDS`` (finite, > 0; default DEFAULT_BUDGET) on ``parser``."""
+    from symrep.proofs.obligation import DEFAULT_BUDGET
+
+    def seconds(text):
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and 0 < value <= 86400):
+            raise argparse.ArgumentTypeError(f"must be a number of seconds in (0, 86400] (got {text!r})")
+        return value
+
+    parser.add_argument("--budget", type=seconds, default=DEFAULT_BUDGET, metavar="SECONDS",
+                        help=f"time budget {what}, s (default {DEFAULT_BUDGET:g}); past it: undecided")

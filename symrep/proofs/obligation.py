@@ -7,14 +7,76 @@ Status vocabulary (also the JSON of ``symrep check --json``):
 ``refuted-as-expected``  an erratum: the paper's printed claim, known wrong, confirmed wrong;
                          a companion obligation proves the corrected statement.
 ``error``                the check could not decide (exception, or an erratum that unexpectedly held).
+``undecided``            the check did not finish within its time budget (detail "time budget: ...").
+
+Time budget: :func:`discharge` runs a check under :func:`time_budget` when given one (``symrep
+check`` gives :data:`DEFAULT_BUDGET` seconds unless ``--budget``).
+In the main thread of a platform with ``signal.setitimer`` a SIGALRM raises a private exception
+derived from BaseException, so that SymPy's own ``except Exception`` blocks cannot swallow it; this
+interrupts Python-level loops (all of SymPy), not a single long C call. Elsewhere (another thread,
+no setitimer) the check runs unbounded.
 """
 
+import math
+import signal
+import threading
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Callable
 
 PROVED, REFUTED, REFUTED_AS_EXPECTED, ERROR = "proved", "refuted", "refuted-as-expected", "error"
+UNDECIDED = "undecided"
 PASSING = (PROVED, REFUTED_AS_EXPECTED)
+DEFAULT_BUDGET = 60.0   # s per obligation (symrep check --budget) and per derivation (derive)
+
+
+class _BudgetExceeded(BaseException):
+    """Raised by the SIGALRM handler of :func:`time_budget` (BaseException: not swallowed)."""
+
+
+class BudgetExceeded(Exception):
+    """A computation ran past its :func:`time_budget`; ``seconds`` is the budget."""
+
+    def __init__(self, seconds):
+        self.seconds = seconds
+        super().__init__(f"time budget: not finished within {seconds:g} s")
+
+
+def budget_enforceable():
+    """True when :func:`time_budget` can interrupt (main thread, ``signal.setitimer`` exists)."""
+    return hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
+
+
+@contextmanager
+def time_budget(seconds):
+    """Run the body for at most ``seconds`` (> 0, finite); raise :class:`BudgetExceeded` past it.
+
+    ``None`` means no budget. Off the main thread the body runs unbounded (see the module
+    docstring). The previous SIGALRM handler is restored; nesting is not supported (an outer
+    interval timer is cancelled).
+    """
+    if seconds is None or not budget_enforceable():
+        yield
+        return
+    if not (isinstance(seconds, (int, float)) and math.isfinite(seconds) and seconds > 0):
+        raise ValueError(f"time budget must be a finite number of seconds > 0 (got {seconds!r})")
+
+    def on_alarm(signum, frame):
+        raise _BudgetExceeded()
+
+    previous = signal.signal(signal.SIGALRM, on_alarm)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, seconds)
+        try:
+            yield
+        finally:
+            try:
+                signal.setitimer(signal.ITIMER_REAL, 0)
+            finally:
+                signal.signal(signal.SIGALRM, previous)
+    except _BudgetExceeded:
+        raise BudgetExceeded(seconds) from None
 
 
 @dataclass(frozen=True)
@@ -71,11 +133,16 @@ class ObligationResult:
                 "residual": self.residual, "detail": self.detail}
 
 
-def discharge(obligation):
-    """Run ``obligation.check`` and classify the outcome; exceptions become ``error``."""
+def discharge(obligation, budget=None):
+    """Run ``obligation.check`` within ``budget`` seconds (None: unbounded) and classify the
+    outcome; exceptions become ``error``, running out of time ``undecided``."""
     start = time.perf_counter()
     try:
-        verdict = obligation.check()
+        with time_budget(budget):
+            verdict = obligation.check()
+    except BudgetExceeded as exc:
+        return ObligationResult(obligation.name, obligation.model, UNDECIDED, time.perf_counter() - start,
+                                obligation.statement, residual="?", detail=str(exc))
     except Exception as exc:  # a proof check must report, not crash the whole run
         return ObligationResult(obligation.name, obligation.model, ERROR, time.perf_counter() - start,
                                 obligation.statement, detail=f"{type(exc).__name__}: {exc}")
