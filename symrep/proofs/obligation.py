@@ -28,7 +28,10 @@ from typing import Callable
 PROVED, REFUTED, REFUTED_AS_EXPECTED, ERROR = "proved", "refuted", "refuted-as-expected", "error"
 UNDECIDED = "undecided"
 PASSING = (PROVED, REFUTED_AS_EXPECTED)
-DEFAULT_BUDGET = 60.0   # s per obligation (symrep check --budget) and per derivation (derive)
+# s per obligation (symrep check --budget) and per derivation (derive). The slowest shipped
+# obligation took 77 s on a 2-core machine shared by 8 jobs (12 s unloaded); 600 s leaves room for
+# a slow CI runner and still ends a runaway computation.
+DEFAULT_BUDGET = 600.0
 
 
 class _BudgetExceeded(BaseException):
