@@ -29,7 +29,7 @@ PROVED, REFUTED, REFUTED_AS_EXPECTED, ERROR = "proved", "refuted", "refuted-as-e
 UNDECIDED = "undecided"
 PASSING = (PROVED, REFUTED_AS_EXPECTED)
 # s per obligation (symrep check --budget) and per derivation (derive). The slowest shipped
-# obligation took 77 s on a 2-core machine shared by 8 jobs (12 s unloaded); 600 s leaves room for
+# obligation (Cv_structured_equals_christoffel) took 77 s on a loaded shared 2-core machine; 600 s leaves room for
 # a slow CI runner and still ends a runaway computation.
 DEFAULT_BUDGET = 600.0
 
