@@ -29,8 +29,8 @@ PROVED, REFUTED, REFUTED_AS_EXPECTED, ERROR = "proved", "refuted", "refuted-as-e
 UNDECIDED = "undecided"
 PASSING = (PROVED, REFUTED_AS_EXPECTED)
 # s per obligation (symrep check --budget) and per derivation (derive). The slowest shipped
-# obligation (Cv_structured_equals_christoffel) took 77 s on a loaded shared 2-core machine; 600 s leaves room for
-# a slow CI runner and still ends a runaway computation.
+# obligation (Cv_structured_equals_christoffel) took 77 s on a loaded shared 2-core machine;
+# 600 s leaves room for a slow CI runner and still ends a runaway computation.
 DEFAULT_BUDGET = 600.0
 
 
