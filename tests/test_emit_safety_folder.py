@@ -7,7 +7,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -78,6 +77,7 @@ def test_force_never_overwrites_a_file_symrep_did_not_write(tmp_path, capsys):
 
 @pytest.mark.parametrize("where, message", [
     ("file", "is a file, not a folder"),
+    ("link", "is a symbolic link"),
     ("missing/deeper", "does not exist"),
     ("/proc/symrep-out", "cannot write in /proc"),
     ("/sys/symrep-out", "cannot write in /sys"),
@@ -86,6 +86,8 @@ def test_an_unwritable_out_fails_fast_in_one_line_before_deriving(tmp_path, caps
     from symrep.cli import emit as emit_module
 
     (tmp_path / "file").write_text("x\n")
+    (tmp_path / "target").mkdir()
+    os.symlink(tmp_path / "target", tmp_path / "link")
     out = where if where.startswith("/") else str(tmp_path / where)
     monkeypatch.setattr(emit_module, "_render", lambda *a: pytest.fail("rendered before checking --out"))
     code = main([*EMIT, "--out", out])

@@ -4,7 +4,7 @@ import importlib
 
 import sympy as sp
 
-from symrep.cli.output import add_budget_argument, print_json, stdout, stderr
+from symrep.cli.output import add_budget_argument, print_json, stderr, stdout
 from symrep.models import load_model
 from symrep.proofs.obligation import BudgetExceeded, time_budget
 

@@ -39,6 +39,7 @@ import fcntl
 import json
 import os
 import shutil
+import stat
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -147,6 +148,9 @@ class OutputFolder:
 
     def check(self):
         out = self.out
+        if out.is_symlink():
+            raise SymrepError(f"--out {out}: is a symbolic link; give the folder it points to "
+                              f"({os.path.realpath(out)})")
         if os.path.lexists(out) and not out.is_dir():
             raise SymrepError(f"--out {out}: is a file, not a folder")
         if not out.parent.is_dir():
@@ -162,7 +166,8 @@ class OutputFolder:
                                                  dir=self.out.parent))
         except OSError as exc:
             raise _unwritable(self.out, exc) from None
-        os.chmod(self.staging, 0o755)
+        # The new tree keeps the old folder's permissions (mkdtemp makes it 0700).
+        os.chmod(self.staging, stat.S_IMODE(os.stat(self.out).st_mode) if self.out.is_dir() else 0o755)
 
     def commit(self, files):
         """Write ``{relative path: bytes|str}`` and swap it in; returns the removed stale paths."""
