@@ -65,8 +65,8 @@ def library(generated_dir=GENERATED):
     lib.seed000_rc_reset.argtypes = [ctypes.c_void_p]
     lib.seed000_rc_step.restype = ctypes.c_int
     lib.seed000_rc_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.POINTER(ctypes.c_double)]
-    lib.seed000_rc_gain.restype = ctypes.c_double
-    lib.seed000_rc_gain.argtypes = [ctypes.c_void_p]
+    lib.seed000_rc_gain.restype = ctypes.c_int
+    lib.seed000_rc_gain.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_double)]
     lib.seed000_sim_run.restype = ctypes.c_int
     lib.seed000_sim_run.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
                                     ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double),
@@ -101,7 +101,9 @@ class NativeController:
     @property
     def gain(self):
         """k_r in use."""
-        return self._lib.seed000_rc_gain(ctypes.byref(self.state))
+        gain = ctypes.c_double(np.nan)
+        check(self._lib.seed000_rc_gain(ctypes.byref(self.state), ctypes.byref(gain)), "gain")
+        return gain.value
 
 
 def check(status, what):

@@ -16,6 +16,7 @@ from symrep.codegen.function_spec import FunctionSpec, Port
 from symrep.codegen.status import BY_NAME
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
+from symrep.codegen.units.signature import arg, call
 from symrep.control.hinf_pid import symbolic as hs
 
 NAME = "hinf_pid"
@@ -79,6 +80,21 @@ STATE_LAYOUT = ["double k[JOINTS]", "double kp[JOINTS]", "double ki[JOINTS]", "d
                 "double tau_max[JOINTS]", "int saturate", "double z[JOINTS]"]
 
 
+def controller_calls(n=JOINTS):
+    """Argument-level description of init/reset/step for the manifest (see ``signature``)."""
+    state = arg("state", "state", c_type=f"{NAME}_state")
+    return [
+        call(f"{NAME}_init", "init", state, arg("k", "in", size=n, example=[1.0] * n),
+             arg("kp", "in", size=n, example=[2.0] * n), arg("ki", "in", size=n, example=[1.0] * n),
+             arg("gamma", "in", by_value=True, example=[1.0]),
+             arg("tau_max", "in", size=n, nullable=True, example=[50.0] * n)),
+        call(f"{NAME}_reset", "reset", state),
+        call(f"{NAME}_step", "step", state, arg("e", "in", size=n, example=[0.1] * n),
+             arg("ed", "in", size=n, example=[-0.2] * n), arg("dt", "in", by_value=True, example=[1e-3]),
+             arg("tau", "out", size=n)),
+    ]
+
+
 def build_unit():
     """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters)."""
     return EmitUnit(
@@ -91,5 +107,6 @@ def build_unit():
             "state_struct": f"{NAME}_state", "joints": JOINTS,
             "functions": [f"{NAME}_init", f"{NAME}_reset", f"{NAME}_step"],
             "state_layout": [entry.replace("JOINTS", str(JOINTS)) for entry in STATE_LAYOUT],
+            "calls": controller_calls(),
         }},
     )

@@ -15,6 +15,7 @@ from symrep.codegen.function_spec import FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
+from symrep.codegen.units.signature import arg, call
 from symrep.control.computed_torque import computed_torque, reference
 from symrep.control.fuzzy_tuner import FuzzyTuner
 from symrep.control.seed000_design import KD, KP, PERIOD_S, controller_designs
@@ -121,10 +122,25 @@ def controller_files(origin, model):
     }
 
 
+def controller_calls(example_config):
+    """Argument-level description of the controller calls for the manifest (see ``signature``);
+    ``example_config`` names a valid const configuration."""
+    state = arg("s", "state", c_type=f"{RC}_state")
+    return [
+        call(f"{RC}_init", "init", state,
+             arg("cfg", "config", c_type=f"{RC}_config", example=example_config)),
+        call(f"{RC}_reset", "reset", state),
+        call(f"{RC}_step", "step", state, arg("e", "in", by_value=True, example=[0.01]),
+             arg("ur", "out")),
+        call(f"{RC}_gain", "query", state, arg("kr", "out")),
+    ]
+
+
 def build_unit(model_ref):
     """The seed 000 unit, driving the serial-chain model ``model_ref`` (the SCARA)."""
     model = load_model(model_ref)
     origin = f"seed 000 design (symrep/control/seed000_design.py) on {origin_of(model)}"
+    configs = [f"{RC}_{name}" for name, _ in _designs()]
     return EmitUnit(
         name=NAME, model=NAME, origin=origin,
         description="Seed 000: reference (21) and computed torque (11), (15) for the SCARA",
@@ -135,7 +151,7 @@ def build_unit(model_ref):
             "controller": {"header": f"c/{RC}.h", "source": f"c/{RC}.c",
                            "state_struct": f"{RC}_state", "config_struct": f"{RC}_config",
                            "functions": [f"{RC}_init", f"{RC}_reset", f"{RC}_step", f"{RC}_gain"],
-                           "configs": [f"{RC}_{name}" for name, _ in _designs()], **LIMITS},
+                           "configs": configs, **LIMITS, "calls": controller_calls(configs[0])},
             "simulation": {"header": f"c/{SIM}.h", "source": f"c/{SIM}.c",
                            "functions": [f"{SIM}_run", f"{SIM}_rc_controller"],
                            "plant": f"{model.name}_forward_dynamics"},

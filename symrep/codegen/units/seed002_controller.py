@@ -14,6 +14,7 @@ from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
+from symrep.codegen.units.signature import arg, call
 from symrep.control.nonlinear_repetitive.law import control_law
 from symrep.control.nonlinear_repetitive.plant import forward_map
 from symrep.models import load_model
@@ -92,6 +93,18 @@ def controller_files(model, terms_spec, origin):
     }
 
 
+def controller_calls(prefix, n):
+    """Argument-level description of init/reset/step for the manifest (see ``signature``)."""
+    state = arg("state", "state", c_type=f"{prefix}_state")
+    return [
+        call(f"{prefix}_init", "init", state),
+        call(f"{prefix}_reset", "reset", state),
+        call(f"{prefix}_step", "step", state, arg("x", "in", size=n, example=[0.1] * n),
+             arg("xd", "in", size=n, example=[0.0] * n), arg("u", "out"),
+             arg("z", "out", nullable=True)),
+    ]
+
+
 def build_unit(model_ref):
     """The :class:`EmitUnit` of a ``nonlinear_class`` model."""
     model = load_model(model_ref)
@@ -109,5 +122,6 @@ def build_unit(model_ref):
             "functions": [f"{prefix}_init", f"{prefix}_reset", f"{prefix}_step"],
             "buffer_length": model.buffer_length, "order": model.n,
             "state_layout": [f"double memory[{model.buffer_length}]", "int head"],
+            "calls": controller_calls(prefix, model.n),
         }},
     )
