@@ -3,7 +3,7 @@
 #   make cortex-m4  -> build/cortex-m4/libsymrep.a (arm-none-eabi-gcc, Cortex-M4F, hard float)
 #   make size       -> code size of the Cortex-M4F objects
 CC ?= cc
-CFLAGS_STRICT = -std=c99 -Wall -Wextra -Werror -pedantic -O2
+CFLAGS_STRICT = -std=c99 -Wall -Wextra -Werror -pedantic -Wconversion -Wshadow -Wdouble-promotion -O2
 CFLAGS ?=
 ARM_CC ?= arm-none-eabi-gcc
 ARM_AR ?= arm-none-eabi-ar

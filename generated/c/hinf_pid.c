@@ -9,6 +9,9 @@ int hinf_pid_torque(const double *k, const double *kp, const double *ki, const d
 {
     double out[2];
     int i;
+    if (k == 0 || kp == 0 || ki == 0 || gamma == 0 || z == 0 || e == 0 || ed == 0 || tau == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(k, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }

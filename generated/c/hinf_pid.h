@@ -31,7 +31,7 @@ extern "C" {
  * in  e        vector[2], rad: e = q_d - q
  * in  ed       vector[2], rad/s: e' = q_d' - q'
  * out tau      vector[2], N m: joint torques, unsaturated
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 18
  */
 int hinf_pid_torque(const double *k, const double *kp, const double *ki, const double *gamma, const double *z, const double *e, const double *ed, double *tau);

@@ -16,12 +16,17 @@ int hinf_pid_init(hinf_pid_state *state, const double *k, const double *kp, cons
         || (tau_max != 0 && !symrep_all_finite(tau_max, HINF_PID_JOINTS))) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
-    if (!(gamma > 0.0)) {
+    /* 1/gamma^2 <= GAIN_MAX, written as gamma >= GAMMA_MIN so that nothing is divided or squared */
+    if (!(gamma >= HINF_PID_GAMMA_MIN)) {
         return SYMREP_ERR_ARGUMENT;
     }
     for (i = 0; i < HINF_PID_JOINTS; ++i) {
-        if (!(k[i] > 0.0) || !(kp[i] > 0.0) || !(ki[i] > 0.0) || !(kp[i] * kp[i] > 2.0 * ki[i])) {
-            return SYMREP_ERR_ARGUMENT;  /* k, kp, ki > 0 and kp^2 > 2 ki (33) */
+        if (!(k[i] > 0.0) || !(kp[i] > 0.0) || !(ki[i] > 0.0) || !(k[i] <= HINF_PID_GAIN_MAX)
+            || !(kp[i] <= HINF_PID_GAIN_MAX) || !(ki[i] <= HINF_PID_GAIN_MAX)) {
+            return SYMREP_ERR_ARGUMENT;  /* 0 < k, kp, ki <= GAIN_MAX */
+        }
+        if (!(kp[i] * kp[i] > 2.0 * ki[i])) {
+            return SYMREP_ERR_ARGUMENT;  /* kp^2 > 2 ki (33); kp^2 <= 1e200: no overflow */
         }
         if (tau_max != 0 && !(tau_max[i] > 0.0)) {
             return SYMREP_ERR_ARGUMENT;

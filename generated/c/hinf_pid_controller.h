@@ -31,6 +31,17 @@ extern "C" {
 #define HINF_PID_JOINTS 2
 
 /*
+ * Gain bound that keeps the step finite. With k, kp, ki <= GAIN_MAX = 1e100 and gamma >=
+ * GAMMA_MIN = 1e-50 (1/gamma^2 <= 1e100), and |e|, |ed|, |z| <= 1e100:
+ *   |s| <= 1e100 + 1e100 * 1e100 + 1e100 * 1e100 < 3e200,  k + 1/gamma^2 <= 2e100,
+ *   |tau_u| < 6e300 < DBL_MAX (1.8e308), and kp^2 <= 1e200 in the check of (33).
+ * Init refuses gains beyond the bound; larger signals can still overflow, which the step reports
+ * as SYMREP_ERR_NONFINITE_OUTPUT with nothing written.
+ */
+#define HINF_PID_GAIN_MAX 1e100
+#define HINF_PID_GAMMA_MIN 1e-50
+
+/*
  * Caller-owned controller state (no heap, no globals). Fill it with hinf_pid_init; do not
  * write the fields directly (the step assumes they passed the init checks).
  */
@@ -47,8 +58,8 @@ typedef struct {
 /*
  * Check the gains and store them; z = 0. tau_max may be NULL (no saturation), else
  * HINF_PID_JOINTS limits > 0.
- * Returns SYMREP_OK; SYMREP_ERR_ARGUMENT (NULL state/gain pointer, a gain <= 0, kp^2 <= 2 ki,
- * tau_max <= 0); SYMREP_ERR_NONFINITE_INPUT (NaN/Inf argument). On error *state is untouched.
+ * Returns SYMREP_OK; SYMREP_ERR_ARGUMENT (NULL state/gain pointer, a gain <= 0 or > GAIN_MAX,
+ * gamma < GAMMA_MIN, kp^2 <= 2 ki, tau_max <= 0); SYMREP_ERR_NONFINITE_INPUT (NaN/Inf argument). On error *state is untouched.
  */
 int hinf_pid_init(hinf_pid_state *state, const double *k, const double *kp, const double *ki,
                    double gamma, const double *tau_max);

@@ -9,6 +9,9 @@ int motion_simulator_inverse_kinematics(const double *pose, double *theta1, doub
 {
     double out[6];
     int i;
+    if (pose == 0 || theta1 == 0 || theta2 == 0 || theta3 == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(pose, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -120,6 +123,9 @@ int motion_simulator_loop_closure(const double *pose, const double *theta, doubl
 {
     double out[10];
     int i;
+    if (pose == 0 || theta == 0 || f == 0 || A == 0 || B == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(pose, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -192,6 +198,9 @@ int motion_simulator_jacobians(const double *pose, const double *theta, double *
 {
     double out[13];
     int i;
+    if (pose == 0 || theta == 0 || J_fk == 0 || J_ik == 0 || det == 0 || distance == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(pose, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -291,6 +300,9 @@ int motion_simulator_friction(const double *v, double *tau_f)
 {
     double out[2];
     int i;
+    if (v == 0 || tau_f == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(v, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }

@@ -9,6 +9,9 @@ int motion_simulator_mass_matrix(const double *q, const double *pose, double *M)
 {
     double out[4];
     int i;
+    if (q == 0 || pose == 0 || M == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -183,6 +186,9 @@ int motion_simulator_coriolis_matrix(const double *q, const double *pose, const 
 {
     double out[4];
     int i;
+    if (q == 0 || pose == 0 || v == 0 || C == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -499,6 +505,9 @@ int motion_simulator_gravity(const double *q, const double *pose, double *g)
 {
     double out[2];
     int i;
+    if (q == 0 || pose == 0 || g == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -615,6 +624,9 @@ int motion_simulator_dynamics(const double *q, const double *pose, const double 
 {
     double out[10];
     int i;
+    if (q == 0 || pose == 0 || v == 0 || M == 0 || C == 0 || g == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -961,6 +973,9 @@ int motion_simulator_inverse_dynamics(const double *q, const double *pose, const
 {
     double out[2];
     int i;
+    if (q == 0 || pose == 0 || v == 0 || a == 0 || tau == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -1296,6 +1311,9 @@ int motion_simulator_forward_dynamics_at_pose(const double *q, const double *pos
 {
     double out[2];
     int i;
+    if (q == 0 || pose == 0 || v == 0 || tau == 0 || a == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }

@@ -62,6 +62,10 @@ int motion_simulator_forward_dynamics(const double *q, const double *v, const do
     if (q == 0 || v == 0 || tau == 0 || a == 0) {
         return SYMREP_ERR_ARGUMENT;
     }
+    /* every input, before the forward kinematics spends its Newton iterations on q alone */
+    if (!symrep_all_finite(q, 2) || !symrep_all_finite(v, 2) || !symrep_all_finite(tau, 2)) {
+        return SYMREP_ERR_NONFINITE_INPUT;
+    }
     status = motion_simulator_forward_kinematics(q, neutral, pose);
     if (status != SYMREP_OK) {
         return status;

@@ -27,7 +27,7 @@ extern "C" {
  * Converged means: the last Newton step is <= 1e-12 rad, the residual is within the
  * tolerance and each leg is on its model branch (sign of sin theta_2i, i.e. of -B_ii:
  * leg 1 +1, leg 2 -1).
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A = 0 on the way:
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A = 0 on the way:
  * parallel singularity), SYMREP_ERR_NOT_CONVERGED (not converged, or converged to the other
  * assembly mode). On error pose is untouched.
  */
@@ -41,7 +41,9 @@ int motion_simulator_forward_kinematics(const double *theta, const double *guess
  * in  v        vector[2], rad/s: motor velocities
  * in  tau      vector[2], N m: motor torques
  * out a        vector[2], rad/s^2: motor accelerations
- * returns SYMREP_OK or the first error of motion_simulator_forward_kinematics / motion_simulator_forward_dynamics_at_pose; on error a is untouched.
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT (NaN/Inf in
+ * q, v or tau, checked first) or the first error of motion_simulator_forward_kinematics / motion_simulator_forward_dynamics_at_pose; on error a is
+ * untouched.
  */
 int motion_simulator_forward_dynamics(const double *q, const double *v, const double *tau, double *a);
 

@@ -9,6 +9,9 @@ int scara_mass_matrix(const double *q, double *M)
 {
     double out[4];
     int i;
+    if (q == 0 || M == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -33,6 +36,9 @@ int scara_coriolis_matrix(const double *q, const double *v, double *C)
 {
     double out[4];
     int i;
+    if (q == 0 || v == 0 || C == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -59,6 +65,9 @@ int scara_gravity(const double *q, double *g)
 {
     double out[2];
     int i;
+    if (q == 0 || g == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -79,6 +88,9 @@ int scara_friction(const double *v, double *tau_f)
 {
     double out[2];
     int i;
+    if (v == 0 || tau_f == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(v, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -99,6 +111,9 @@ int scara_dynamics(const double *q, const double *v, double *M, double *C, doubl
 {
     double out[10];
     int i;
+    if (q == 0 || v == 0 || M == 0 || C == 0 || g == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -139,6 +154,9 @@ int scara_inverse_dynamics(const double *q, const double *v, const double *a, do
 {
     double out[2];
     int i;
+    if (q == 0 || v == 0 || a == 0 || tau == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -169,6 +187,9 @@ int scara_forward_dynamics(const double *q, const double *v, const double *tau, 
 {
     double out[2];
     int i;
+    if (q == 0 || v == 0 || tau == 0 || a == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }

@@ -39,7 +39,7 @@ extern "C" {
  *
  * in  q        vector[2], rad: joint angles
  * out M        row-major 2x2: element (i, j) at [i*2 + j], kg m^2: joint-space inertia matrix M(q), symmetric
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 5
  */
 int scara_mass_matrix(const double *q, double *M);
@@ -50,7 +50,7 @@ int scara_mass_matrix(const double *q, double *M);
  * in  q        vector[2], rad: joint angles
  * in  v        vector[2], rad/s: joint velocities
  * out C        row-major 2x2: element (i, j) at [i*2 + j], kg m^2/s: Coriolis/centrifugal matrix C(q, v) (Christoffel), torque C v
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 8
  */
 int scara_coriolis_matrix(const double *q, const double *v, double *C);
@@ -60,7 +60,7 @@ int scara_coriolis_matrix(const double *q, const double *v, double *C);
  *
  * in  q        vector[2], rad: joint angles
  * out g        vector[2], N m: generalized gravity torque g(q)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 0
  */
 int scara_gravity(const double *q, double *g);
@@ -70,7 +70,7 @@ int scara_gravity(const double *q, double *g);
  *
  * in  v        vector[2], rad/s: joint velocities
  * out tau_f    vector[2], N m: friction torque
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 8
  */
 int scara_friction(const double *v, double *tau_f);
@@ -83,7 +83,7 @@ int scara_friction(const double *v, double *tau_f);
  * out M        row-major 2x2: element (i, j) at [i*2 + j], kg m^2: joint-space inertia matrix M(q), symmetric
  * out C        row-major 2x2: element (i, j) at [i*2 + j], kg m^2/s: Coriolis/centrifugal matrix C(q, v) (Christoffel), torque C v
  * out g        vector[2], N m: generalized gravity torque g(q)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 13
  */
 int scara_dynamics(const double *q, const double *v, double *M, double *C, double *g);
@@ -95,7 +95,7 @@ int scara_dynamics(const double *q, const double *v, double *M, double *C, doubl
  * in  v        vector[2], rad/s: joint velocities
  * in  a        vector[2], rad/s^2: joint accelerations
  * out tau      vector[2], N m: joint torques
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 34
  */
 int scara_inverse_dynamics(const double *q, const double *v, const double *a, double *tau);
@@ -107,7 +107,7 @@ int scara_inverse_dynamics(const double *q, const double *v, const double *a, do
  * in  v        vector[2], rad/s: joint velocities
  * in  tau      vector[2], N m: applied joint torques
  * out a        vector[2], rad/s^2: joint accelerations
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det M(q) > 0), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det M(q) > 0), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 59
  */
 int scara_forward_dynamics(const double *q, const double *v, const double *tau, double *a);

@@ -9,6 +9,9 @@ int seed000_reference(const double *t, double *qd, double *vd, double *ad)
 {
     double out[6];
     int i;
+    if (t == 0 || qd == 0 || vd == 0 || ad == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(t, 1)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -44,6 +47,9 @@ int seed000_computed_torque(const double *q, const double *v, const double *qd, 
 {
     double out[2];
     int i;
+    if (q == 0 || v == 0 || qd == 0 || vd == 0 || ad == 0 || ur == 0 || mu_hat == 0 || tau == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(q, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }

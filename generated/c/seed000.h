@@ -29,7 +29,7 @@ extern "C" {
  * out qd       vector[2], rad: theta_d
  * out vd       vector[2], rad/s: theta_d'
  * out ad       vector[2], rad/s^2: theta_d''
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 7
  */
 int seed000_reference(const double *t, double *qd, double *vd, double *ad);
@@ -45,7 +45,7 @@ int seed000_reference(const double *t, double *qd, double *vd, double *ad);
  * in  ur       vector[2], rad/s^2: repetitive input u_r
  * in  mu_hat   row-major 2x2: element (i, j) at [i*2 + j], kg m^2: inertia estimate mu_hat
  * out tau      vector[2], N m: joint torques
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 24
  */
 int seed000_computed_torque(const double *q, const double *v, const double *qd, const double *vd, const double *ad, const double *ur, const double *mu_hat, double *tau);

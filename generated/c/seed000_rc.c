@@ -110,8 +110,12 @@ static int config_valid(const seed000_rc_config *c)
     int i, j;
     if (c->gf_num_len < 1 || c->gf_num_len > SEED000_RC_MAX_GF || c->gf_den_len < 1
         || c->gf_den_len > SEED000_RC_MAX_GF || c->nq < 0 || c->nq > SEED000_RC_MAX_NQ
-        || c->preview < 0 || c->period < 1 || c->period > SEED000_RC_MAX_PERIOD
-        || c->period < c->preview + c->nq) {
+        || c->period < 1 || c->period > SEED000_RC_MAX_PERIOD
+        || c->preview < 0 || c->preview > SEED000_RC_MAX_PERIOD) {
+        return 0;
+    }
+    /* N2 + nq <= N, compared as N - nq: all three are bounded above, so nothing can overflow */
+    if (c->preview > c->period - c->nq) {
         return 0;
     }
     if (!symrep_all_finite(c->gf_num, c->gf_num_len) || !symrep_all_finite(c->gf_den, c->gf_den_len)
@@ -185,9 +189,13 @@ long seed000_rc_state_size(void)
     return (long)sizeof(seed000_rc_state);
 }
 
-double seed000_rc_gain(const seed000_rc_state *s)
+int seed000_rc_gain(const seed000_rc_state *s, double *kr)
 {
-    return s == 0 ? NAN : s->kr;
+    if (s == 0 || kr == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
+    *kr = s->kr;
+    return SYMREP_OK;
 }
 
 /* scikit-fuzzy's trimf convention */

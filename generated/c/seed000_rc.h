@@ -40,7 +40,7 @@ typedef struct {
     double gf_den[SEED000_RC_MAX_GF];   /* G_f denominator, ascending powers of z^-1, gf_den[0] = 1 */
     int gf_den_len;                     /* 1 .. MAX_GF */
     int period;                         /* N, samples per period: N2 + nq <= N <= MAX_PERIOD */
-    int preview;                        /* N2 >= 0 */
+    int preview;                        /* N2, 0 .. MAX_PERIOD */
     int nq;                             /* q-filter half length, 0 .. MAX_NQ */
     double q[2 * SEED000_RC_MAX_NQ + 1]; /* q_{-nq} .. q_{nq} (first 2 nq + 1 used) */
     double kr;                          /* initial gain k_r(0), kr_min <= kr <= kr_max */
@@ -99,8 +99,8 @@ int seed000_rc_step(seed000_rc_state *s, double e, double *ur);
 long seed000_rc_config_size(void);
 long seed000_rc_state_size(void);
 
-/* The gain k_r currently in use (NaN for a null pointer). */
-double seed000_rc_gain(const seed000_rc_state *s);
+/* *kr = the gain k_r currently in use. SYMREP_ERR_ARGUMENT (*kr untouched) on a null pointer. */
+int seed000_rc_gain(const seed000_rc_state *s, double *kr);
 
 #ifdef __cplusplus
 }

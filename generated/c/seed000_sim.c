@@ -6,17 +6,22 @@
 #include "scara.h"
 #include "seed000.h"
 
+#include <limits.h>
+
 int seed000_sim_rc_controller(void *context, int axis, double e, double *ur)
 {
     seed000_sim_rc_context *c = (seed000_sim_rc_context *)context;
     int status;
-    if (c == 0 || axis < 0 || axis >= SEED000_SIM_AXES) {
+    if (c == 0 || ur == 0 || axis < 0 || axis >= SEED000_SIM_AXES) {
         return SYMREP_ERR_ARGUMENT;
+    }
+    if (c->count[axis] < 0 || c->count[axis] > LONG_MAX / 2 - 1) {
+        return SYMREP_ERR_ARGUMENT;  /* gain_log index 2 count + axis would overflow */
     }
     status = seed000_rc_step(&c->axis[axis], e, ur);
     if (status == SYMREP_OK) {
         if (c->gain_log != 0) {
-            c->gain_log[2 * c->count[axis] + axis] = seed000_rc_gain(&c->axis[axis]);
+            status = seed000_rc_gain(&c->axis[axis], &c->gain_log[2 * c->count[axis] + axis]);
         }
         c->count[axis] += 1;
     }
@@ -95,13 +100,17 @@ int seed000_sim_run(const seed000_sim_config *cfg, seed000_sim_controller contro
         || !symrep_all_finite(cfg->v0, 2)) {
         return SYMREP_ERR_ARGUMENT;
     }
+    /* the largest log index, 2 (samples substeps) - 1, must fit a long: compare by division */
+    if (cfg->samples > LONG_MAX / 2 / cfg->substeps) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     h = cfg->dt / cfg->substeps;
     x[0] = cfg->q0[0];
     x[1] = cfg->q0[1];
     x[2] = cfg->v0[0];
     x[3] = cfg->v0[1];
     for (k = 0; k < cfg->samples; ++k) {
-        double t = k * cfg->dt;
+        double t = (double)k * cfg->dt;
         if ((status = seed000_reference(&t, &ref[0], &ref[2], &ref[4])) != SYMREP_OK) {
             return status;
         }

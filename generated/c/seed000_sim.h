@@ -30,7 +30,7 @@ typedef int (*seed000_sim_controller)(void *context, int axis, double e, double 
 typedef struct {
     double dt;                 /* controller sample period, s (> 0) */
     int substeps;              /* RK4 steps per sample (>= 1) */
-    long samples;              /* controller samples to simulate (>= 1) */
+    long samples;              /* controller samples to simulate, 1 .. LONG_MAX / 2 / substeps */
     double mu_hat[4];          /* inertia estimate of (11), kg m^2, row-major 2x2 */
     double q0[2], v0[2];       /* initial angles (rad) and velocities (rad/s) */
 } seed000_sim_config;

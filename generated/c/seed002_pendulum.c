@@ -9,6 +9,9 @@ int seed002_pendulum_plant_f(const double *x, double *f)
 {
     double out[1];
     int i;
+    if (x == 0 || f == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(x, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -28,6 +31,9 @@ int seed002_pendulum_plant_g(const double *x, double *g)
 {
     double out[1];
     int i;
+    if (x == 0 || g == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(x, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -47,6 +53,9 @@ int seed002_pendulum_plant_forward(const double *x, const double *u, double *xn)
 {
     double out[1];
     int i;
+    if (x == 0 || u == 0 || xn == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(x, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -73,6 +82,9 @@ int seed002_pendulum_reference(const double *t, double *xd)
 {
     double out[3];
     int i;
+    if (t == 0 || xd == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(t, 1)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }
@@ -96,6 +108,9 @@ int seed002_pendulum_control_terms(const double *x, const double *xd, const doub
 {
     double out[4];
     int i;
+    if (x == 0 || xd == 0 || u_i_prev == 0 || z == 0 || u_f == 0 || u_learn == 0 || u_robust == 0) {
+        return SYMREP_ERR_ARGUMENT;
+    }
     if (!symrep_all_finite(x, 2)) {
         return SYMREP_ERR_NONFINITE_INPUT;
     }

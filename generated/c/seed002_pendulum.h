@@ -38,7 +38,7 @@ extern "C" {
  *
  * in  x        vector[2], model units (x, x', ..., x^(n-1)): plant state (x, x', ..., x^(n-1)) (1)
  * out f        vector[1], model input unit: f(x)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 4
  */
 int seed002_pendulum_plant_f(const double *x, double *f);
@@ -48,7 +48,7 @@ int seed002_pendulum_plant_f(const double *x, double *f);
  *
  * in  x        vector[2], model units (x, x', ..., x^(n-1)): plant state (x, x', ..., x^(n-1)) (1)
  * out g        vector[1], input unit per x^(n) unit: g(x)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 3
  */
 int seed002_pendulum_plant_g(const double *x, double *g);
@@ -59,7 +59,7 @@ int seed002_pendulum_plant_g(const double *x, double *g);
  * in  x        vector[2], model units (x, x', ..., x^(n-1)): plant state (x, x', ..., x^(n-1)) (1)
  * in  u        vector[1], model input unit (e.g. N m): plant input u (1)
  * out xn       vector[1], x^(n) unit: x^(n)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (g(x) > 0 (assumption 2)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (g(x) > 0 (assumption 2)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 13
  */
 int seed002_pendulum_plant_forward(const double *x, const double *u, double *xn);
@@ -69,7 +69,7 @@ int seed002_pendulum_plant_forward(const double *x, const double *u, double *xn)
  *
  * in  t        vector[1], s: time
  * out xd       vector[3], model units: x_d, x_d', ..., x_d^(n)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 6
  */
 int seed002_pendulum_reference(const double *t, double *xd);
@@ -84,7 +84,7 @@ int seed002_pendulum_reference(const double *t, double *xd);
  * out u_f      vector[1], model input unit: switching term u_f (7)
  * out u_learn  vector[1], model input unit: u_i, learning branch
  * out u_robust vector[1], model input unit: u_i, robust branch
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 32
  */
 int seed002_pendulum_control_terms(const double *x, const double *xd, const double *u_i_prev, double *z, double *u_f, double *u_learn, double *u_robust);

@@ -10,6 +10,10 @@
 /*
  * Status codes returned by every symrep function. On any non-zero status the function has
  * written none of its outputs (and a controller step has left its state untouched).
+ *
+ * Null pointers: every pointer argument is checked. A NULL pointer gives SYMREP_ERR_ARGUMENT
+ * (nothing written), except where a function's comment says the argument may be NULL (optional
+ * outputs and limits). The check is made before any input is read.
  */
 #define SYMREP_OK                      0  /* success; outputs written */
 #define SYMREP_ERR_NONFINITE_INPUT     1  /* an input element is NaN or infinite; outputs untouched */
