@@ -64,6 +64,16 @@ def test_out_of_range_config_is_refused_and_state_untouched(fields):
     assert status_name(status) == "SYMREP_ERR_ARGUMENT" and untouched
 
 
+def test_step_refuses_a_state_that_init_never_filled():
+    State = structures()[1]
+    pattern = b"\x5a" * ctypes.sizeof(State)
+    state = State.from_buffer_copy(pattern)
+    ur = ctypes.c_double(0.0)
+    assert status_name(library().seed000_rc_step(ctypes.byref(state), 0.1, ctypes.byref(ur))) \
+        == "SYMREP_ERR_ARGUMENT"
+    assert bytes(state) == pattern and ur.value == 0.0
+
+
 def test_preview_at_the_period_limit_is_accepted_exactly_when_it_fits():
     limits = manifest()["units"]["seed000"]["controller"]
     period = builtin_config("exact_fixed").period
