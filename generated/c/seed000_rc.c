@@ -4,6 +4,8 @@
  */
 #include "seed000_rc.h"
 
+#include <limits.h>
+
 const seed000_rc_config seed000_rc_exact_fixed = {
     { 1777.6539528223861, -1865.8930764818817, 642.24494803802872 }, 3,
     { 1.0, 0.70989451968682959 }, 2,
@@ -145,6 +147,29 @@ static int config_valid(const seed000_rc_config *c)
         && isfinite(c->base) && c->base > 1.0 && isfinite(c->e_ref) && isfinite(c->de_ref);
 }
 
+/* The fields the step indexes arrays with, as init left them: a state that was never initialised
+ * (or was overwritten) is refused instead of read out of bounds. */
+static int indices_valid(const seed000_rc_state *s)
+{
+    const seed000_rc_config *c = &s->cfg;
+    int i, j;
+    if (c->gf_num_len < 1 || c->gf_num_len > SEED000_RC_MAX_GF || c->gf_den_len < 1
+        || c->gf_den_len > SEED000_RC_MAX_GF || c->nq < 0 || c->nq > SEED000_RC_MAX_NQ
+        || c->period < 1 || c->period > SEED000_RC_MAX_PERIOD || c->preview < 0
+        || c->preview > c->period - c->nq || s->length != c->period + c->nq + 1 || s->pos < 0
+        || s->pos >= s->length || s->in_period < 0 || s->in_period >= c->period || s->periods < 0) {
+        return 0;
+    }
+    for (i = 0; i < 5; ++i) {
+        for (j = 0; j < 6; ++j) {
+            if (c->rules[i][j] < 0 || c->rules[i][j] > 10) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
 int seed000_rc_reset(seed000_rc_state *s)
 {
     int i;
@@ -279,7 +304,7 @@ int seed000_rc_step(seed000_rc_state *s, double e, double *ur)
     const seed000_rc_config *c;
     double f, u, magnitude, e_max, kr;
     int i, L, at, period_done;
-    if (s == 0 || ur == 0) {
+    if (s == 0 || ur == 0 || !indices_valid(s)) {
         return SYMREP_ERR_ARGUMENT;
     }
     if (!isfinite(e)) {
@@ -343,7 +368,7 @@ int seed000_rc_step(seed000_rc_state *s, double e, double *ur)
         s->e_max_previous = e_max;
         s->e_max = 0.0;
         s->in_period = 0;
-        s->periods += 1;
+        s->periods += s->periods < LONG_MAX ? 1 : 0;   /* saturates: no signed overflow */
     } else {
         s->e_max = e_max;
         s->in_period += 1;

@@ -92,7 +92,8 @@ int seed000_rc_reset(seed000_rc_state *s);
 
 /* One sample: e (rad) in, *ur (rad/s^2) out. SYMREP_ERR_NONFINITE_INPUT for NaN/Inf e and
  * SYMREP_ERR_NONFINITE_OUTPUT on overflow, both with state and *ur untouched;
- * SYMREP_ERR_ARGUMENT on a null pointer. */
+ * SYMREP_ERR_ARGUMENT on a null pointer or a state whose ring indices are not as init left them
+ * (e.g. never initialised). */
 int seed000_rc_step(seed000_rc_state *s, double e, double *ur);
 
 /* sizeof(seed000_rc_config) and sizeof(seed000_rc_state), for foreign-function callers. */

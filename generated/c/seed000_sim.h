@@ -55,7 +55,9 @@ typedef struct {
     long count[SEED000_SIM_AXES]; /* samples stepped per axis (set to 0 before a run) */
 } seed000_sim_rc_context;
 
-/* Controller adapter for seed000_rc_step: context is a seed000_sim_rc_context. */
+/* Controller adapter for seed000_rc_step: context is a seed000_sim_rc_context.
+ * SYMREP_ERR_ARGUMENT for a NULL context or ur, axis outside 0 .. AXES - 1, or count[axis] outside
+ * 0 .. LONG_MAX / 2 - 1 (the gain_log index would overflow); else the status of the step. */
 int seed000_sim_rc_controller(void *context, int axis, double e, double *ur);
 
 /* sizeof(seed000_sim_rc_context), for foreign-function callers that allocate it. */
