@@ -30,7 +30,7 @@ typedef int (*seed000_sim_controller)(void *context, int axis, double e, double 
 typedef struct {
     double dt;                 /* controller sample period, s (> 0) */
     int substeps;              /* RK4 steps per sample (>= 1) */
-    long samples;              /* controller samples to simulate (>= 1) */
+    long samples;              /* controller samples to simulate, 1 .. LONG_MAX / 2 / substeps */
     double mu_hat[4];          /* inertia estimate of (11), kg m^2, row-major 2x2 */
     double q0[2], v0[2];       /* initial angles (rad) and velocities (rad/s) */
 } seed000_sim_config;
@@ -55,7 +55,9 @@ typedef struct {
     long count[SEED000_SIM_AXES]; /* samples stepped per axis (set to 0 before a run) */
 } seed000_sim_rc_context;
 
-/* Controller adapter for seed000_rc_step: context is a seed000_sim_rc_context. */
+/* Controller adapter for seed000_rc_step: context is a seed000_sim_rc_context.
+ * SYMREP_ERR_ARGUMENT for a NULL context or ur, axis outside 0 .. AXES - 1, or count[axis] outside
+ * 0 .. LONG_MAX / 2 - 1 (the gain_log index would overflow); else the status of the step. */
 int seed000_sim_rc_controller(void *context, int axis, double e, double *ur);
 
 /* sizeof(seed000_sim_rc_context), for foreign-function callers that allocate it. */
