@@ -90,9 +90,11 @@ def test_an_unexpected_os_error_is_one_line_exit_2(capsys, monkeypatch):
 
 def test_ctrl_c_mid_derivation_exits_130_in_one_line():
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    process = subprocess.Popen([sys.executable, "-m", "symrep.cli.main", "check", "--model", "scara"],
+    # Every obligation (~20 s on an idle 2-core machine; `check --model scara` alone ends in ~3 s,
+    # too close to the sleep): the signal lands inside a derivation, not at exit.
+    process = subprocess.Popen([sys.executable, "-m", "symrep.cli.main", "check"],
                                env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(4)   # past start-up (imports ~1 s), inside the SCARA derivation and its proofs
+    time.sleep(5)   # past start-up (imports ~1 s)
     assert process.poll() is None, "finished before it could be interrupted"
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=60)
