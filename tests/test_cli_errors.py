@@ -157,3 +157,18 @@ def test_derive_past_its_budget_is_undecided_exit_1(capsys, monkeypatch):
     monkeypatch.setattr(serial_chain_dynamics, "describe", lambda *a, **k: _slow_check())
     code, err = run(capsys, "derive", "scara", "--budget", "0.2")
     assert code == 1 and "undecided (time budget: not finished within 0.2 s)" in one_line(err)
+
+
+@pytest.mark.parametrize("name", ["my-arm", "int", "2dof", "arm;x", "_Reserved"])
+def test_a_model_name_that_is_not_a_c_identifier_is_one_line_exit_2(capsys, tmp_path, name):
+    text = (DATA_DIR / "scara.toml").read_text()
+    model = tmp_path / "arm.toml"
+    model.write_text(text.replace('name = "scara"', f'name = "{name}"', 1))
+    assert f'name = "{name}"' in model.read_text()
+    for verb in (("derive",), ("emit", "--unit", "scara", "--model", f"scara={model}",
+                                "--out", str(tmp_path / "out"))):
+        argv = [*verb, str(model)] if verb == ("derive",) else list(verb)
+        code, err = run(capsys, *argv)
+        assert code == EXIT_USAGE and "Traceback" not in err
+        assert "model.name" in one_line(err) and "[A-Za-z_][A-Za-z0-9_]*" in err
+    assert not (tmp_path / "out").exists()

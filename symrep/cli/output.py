@@ -20,10 +20,15 @@ def print_json(document):
 
 @contextmanager
 def progress_bar(description, total):
-    """A rich progress bar on stderr; yields ``advance(label)``."""
+    """A rich progress bar on stderr; yields ``advance(label)``.
+
+    Shown only when stderr is a terminal: piped or captured, a bar's last frame would stand before
+    an error as a second line (errors are one line each).
+    """
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
                TimeElapsedColumn(), TextColumn("{task.fields[label]}"))
-    with Progress(*columns, console=stderr, transient=False) as progress:
+    with Progress(*columns, console=stderr, transient=False,
+                  disable=not stderr.is_terminal) as progress:
         task = progress.add_task(description, total=total, label="")
 
         def advance(label=""):
