@@ -1,0 +1,1 @@
+"""Calling generated C from Python: the compiled extension (:mod:`symrep.runtime.compiled`)."""
