@@ -40,6 +40,7 @@ def render_tree(units, progress=None):
         "c/symrep_common.h": render("c/symrep_common.h.jinja", statuses=STATUSES,
                                     **banner_context("symrep_common.h", "symrep/codegen/status.py")),
         "Makefile": render("make/Makefile.jinja", version=__version__),
+        "symrep.pc": render("make/symrep.pc.jinja", version=__version__),
     }
     units_lowered = []
     for unit in units:

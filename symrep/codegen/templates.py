@@ -6,6 +6,8 @@ from pathlib import Path
 
 import jinja2
 
+from symrep.codegen.c_strings import c_string_literal
+
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
 
 
@@ -15,7 +17,7 @@ def environment():
     if not TEMPLATE_DIR.is_dir():
         raise FileNotFoundError(f"templates folder not found at {TEMPLATE_DIR} "
                                 "(symrep must be installed editable from its source tree)")
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
@@ -23,6 +25,8 @@ def environment():
         lstrip_blocks=True,
         autoescape=False,
     )
+    env.filters["c_string"] = c_string_literal
+    return env
 
 
 def render(template_name, **context):

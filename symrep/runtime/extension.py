@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from symrep import __version__
+from symrep.codegen.c_strings import c_string_literal
 from symrep.codegen.templates import TEMPLATE_DIR, render
 from symrep.errors import SymrepError
 
@@ -35,26 +36,6 @@ def build_signature():
     """Everything besides the emitted sources that changes the built module (part of the cache key)."""
     return "\n".join([__version__, (TEMPLATE_DIR / TEMPLATE).read_text(), compiler(), *EXTENSION_CFLAGS,
                       sys.version, np.__version__, sysconfig.get_config_var("EXT_SUFFIX") or ""])
-
-
-def c_string_literal(text):
-    """``text`` as C string literals, one per line: ``\\``, ``"`` and ``?`` (trigraphs) escaped and
-    every byte outside printable ASCII written as a three-digit octal escape."""
-    pieces = []
-    for line in text.split("\n"):
-        escaped = []
-        for byte in (line + "\n").encode("utf-8"):
-            char = chr(byte)
-            if char in '\\"?':
-                escaped.append("\\" + char)
-            elif char == "\n":
-                escaped.append("\\n")
-            elif 32 <= byte < 127:
-                escaped.append(char)
-            else:
-                escaped.append(f"\\{byte:03o}")
-        pieces.append('"' + "".join(escaped) + '"')
-    return "\n     ".join(pieces)
 
 
 def _port_context(port):
