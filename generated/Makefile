@@ -2,6 +2,9 @@
 #   make            -> build/libsymrep.a and build/libsymrep.so (host compiler)
 #   make cortex-m4  -> build/cortex-m4/libsymrep.a (arm-none-eabi-gcc, Cortex-M4F, hard float)
 #   make size       -> code size of the Cortex-M4F objects
+#   make install PREFIX=/usr/local [DESTDIR=...]
+#                   -> headers in PREFIX/include/symrep, libsymrep.{a,so} in PREFIX/lib and
+#                      PREFIX/lib/pkgconfig/symrep.pc (`pkg-config --cflags --libs symrep`)
 CC ?= cc
 CFLAGS_STRICT = -std=c99 -Wall -Wextra -Werror -pedantic -O2
 CFLAGS ?=
@@ -14,7 +17,7 @@ SOURCES := $(sort $(wildcard c/*.c))
 OBJECTS := $(patsubst c/%.c,build/obj/%.o,$(SOURCES))
 ARM_OBJECTS := $(patsubst c/%.c,build/cortex-m4/obj/%.o,$(SOURCES))
 
-.PHONY: all cortex-m4 size clean
+.PHONY: all cortex-m4 size clean install
 all: build/libsymrep.a build/libsymrep.so
 
 build/obj/%.o: c/%.c $(wildcard c/*.h)
@@ -43,3 +46,14 @@ size: build/cortex-m4/libsymrep.a
 
 clean:
 	rm -rf build
+
+# symrep.pc locates its prefix relative to itself (${pcfiledir}), so it needs no editing here.
+PREFIX ?= /usr/local
+DESTDIR ?=
+INSTALL ?= install
+install: build/libsymrep.a build/libsymrep.so
+	$(INSTALL) -d $(DESTDIR)$(PREFIX)/include/symrep $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	$(INSTALL) -m 644 $(wildcard c/*.h) $(DESTDIR)$(PREFIX)/include/symrep/
+	$(INSTALL) -m 644 build/libsymrep.a $(DESTDIR)$(PREFIX)/lib/
+	$(INSTALL) -m 755 build/libsymrep.so $(DESTDIR)$(PREFIX)/lib/
+	$(INSTALL) -m 644 symrep.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/

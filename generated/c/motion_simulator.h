@@ -62,7 +62,7 @@ extern "C" {
  * out theta1   vector[2], rad: theta_1i, motor angles (11)
  * out theta2   vector[2], rad: theta_2i (8)
  * out theta3   vector[2], rad: theta_3i (6)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_DOMAIN (leg 1: |p_1y / n| <= 1 (eq. (6): the rod reaches the height of C_1)), SYMREP_ERR_SINGULAR (leg 1: sin theta_3 > 0 (eq. (8) divides by it: rod not along the motor axis)), SYMREP_ERR_DOMAIN (leg 1: |delta| <= 1 (eq. (8): crank and rod span |A C|)), SYMREP_ERR_SINGULAR (leg 1: |delta| < 1 (sin theta_2 != 0: crank and rod not aligned, leg singular)), SYMREP_ERR_SINGULAR (leg 1: Delta > 0 (eq. (10): C_1 not on the motor axis)), SYMREP_ERR_DOMAIN (leg 2: |p_2y / n| <= 1 (eq. (6): the rod reaches the height of C_2)), SYMREP_ERR_SINGULAR (leg 2: sin theta_3 > 0 (eq. (8) divides by it: rod not along the motor axis)), SYMREP_ERR_DOMAIN (leg 2: |delta| <= 1 (eq. (8): crank and rod span |A C|)), SYMREP_ERR_SINGULAR (leg 2: |delta| < 1 (sin theta_2 != 0: crank and rod not aligned, leg singular)), SYMREP_ERR_SINGULAR (leg 2: Delta > 0 (eq. (10): C_2 not on the motor axis)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_DOMAIN (unless leg 1: |p_1y / n| <= 1 (eq. (6): the rod reaches the height of C_1)), SYMREP_ERR_SINGULAR (unless leg 1: sin theta_3 > 0 (eq. (8) divides by it: rod not along the motor axis)), SYMREP_ERR_DOMAIN (unless leg 1: |delta| <= 1 (eq. (8): crank and rod span |A C|)), SYMREP_ERR_SINGULAR (unless leg 1: |delta| < 1 (sin theta_2 != 0: crank and rod not aligned, leg singular)), SYMREP_ERR_SINGULAR (unless leg 1: Delta > 0 (eq. (10): C_1 not on the motor axis)), SYMREP_ERR_DOMAIN (unless leg 2: |p_2y / n| <= 1 (eq. (6): the rod reaches the height of C_2)), SYMREP_ERR_SINGULAR (unless leg 2: sin theta_3 > 0 (eq. (8) divides by it: rod not along the motor axis)), SYMREP_ERR_DOMAIN (unless leg 2: |delta| <= 1 (eq. (8): crank and rod span |A C|)), SYMREP_ERR_SINGULAR (unless leg 2: |delta| < 1 (sin theta_2 != 0: crank and rod not aligned, leg singular)), SYMREP_ERR_SINGULAR (unless leg 2: Delta > 0 (eq. (10): C_2 not on the motor axis)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 224
  */
 int motion_simulator_inverse_kinematics(const double *pose, double *theta1, double *theta2, double *theta3);
@@ -89,7 +89,7 @@ int motion_simulator_loop_closure(const double *pose, const double *theta, doubl
  * out J_ik     row-major 2x2: element (i, j) at [i*2 + j], 1: dtheta/dpose = -B^-1 A
  * out det      vector[2], m^4/rad^2: (det A, det B)
  * out distance vector[3], 1: (|sin| angle between the rows of A, leg 1 and leg 2 |sin| crank-path/rod angle)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity)), SYMREP_ERR_SINGULAR (det B != 0 (leg singularity)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity)), SYMREP_ERR_SINGULAR (unless det B != 0 (leg singularity)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 175
  */
 int motion_simulator_jacobians(const double *pose, const double *theta, double *J_fk, double *J_ik, double *det, double *distance);

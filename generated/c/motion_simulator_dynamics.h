@@ -61,7 +61,7 @@ extern "C" {
  * in  q        vector[2], rad: motor angles q = (theta_11, theta_12)
  * in  pose     vector[2], rad: platform pose (psi, phi) of q: the forward kinematics of q (caller's duty)
  * out M        row-major 2x2: element (i, j) at [i*2 + j], kg m^2: inertia matrix M(q) in the motor angles, symmetric
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 925
  */
 int motion_simulator_mass_matrix(const double *q, const double *pose, double *M);
@@ -73,7 +73,7 @@ int motion_simulator_mass_matrix(const double *q, const double *pose, double *M)
  * in  pose     vector[2], rad: platform pose (psi, phi) of q: the forward kinematics of q (caller's duty)
  * in  v        vector[2], rad/s: motor velocities q'
  * out C        row-major 2x2: element (i, j) at [i*2 + j], kg m^2/s: Coriolis matrix C(q, v) (Christoffel): M' - 2C skew
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 1429
  */
 int motion_simulator_coriolis_matrix(const double *q, const double *pose, const double *v, double *C);
@@ -84,7 +84,7 @@ int motion_simulator_coriolis_matrix(const double *q, const double *pose, const 
  * in  q        vector[2], rad: motor angles q = (theta_11, theta_12)
  * in  pose     vector[2], rad: platform pose (psi, phi) of q: the forward kinematics of q (caller's duty)
  * out g        vector[2], N m: gravity torque g(q)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 740
  */
 int motion_simulator_gravity(const double *q, const double *pose, double *g);
@@ -98,7 +98,7 @@ int motion_simulator_gravity(const double *q, const double *pose, double *g);
  * out M        row-major 2x2: element (i, j) at [i*2 + j], kg m^2: inertia matrix M(q) in the motor angles, symmetric
  * out C        row-major 2x2: element (i, j) at [i*2 + j], kg m^2/s: Coriolis matrix C(q, v) (Christoffel): M' - 2C skew
  * out g        vector[2], N m: gravity torque g(q)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 1559
  */
 int motion_simulator_dynamics(const double *q, const double *pose, const double *v, double *M, double *C, double *g);
@@ -111,7 +111,7 @@ int motion_simulator_dynamics(const double *q, const double *pose, const double 
  * in  v        vector[2], rad/s: motor velocities q'
  * in  a        vector[2], rad/s^2: motor accelerations
  * out tau      vector[2], N m: motor torques
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 1585
  */
 int motion_simulator_inverse_dynamics(const double *q, const double *pose, const double *v, const double *a, double *tau);
@@ -124,7 +124,7 @@ int motion_simulator_inverse_dynamics(const double *q, const double *pose, const
  * in  v        vector[2], rad/s: motor velocities q'
  * in  tau      vector[2], N m: motor torques
  * out a        vector[2], rad/s^2: motor accelerations
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_SINGULAR (det M(q) > 0), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det A != 0 (parallel singularity: x(q) not differentiable)), SYMREP_ERR_SINGULAR (unless det M(q) > 0), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 1604
  */
 int motion_simulator_forward_dynamics_at_pose(const double *q, const double *pose, const double *v, const double *tau, double *a);

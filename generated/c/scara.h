@@ -107,7 +107,7 @@ int scara_inverse_dynamics(const double *q, const double *v, const double *a, do
  * in  v        vector[2], rad/s: joint velocities
  * in  tau      vector[2], N m: applied joint torques
  * out a        vector[2], rad/s^2: joint accelerations
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (det M(q) > 0), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless det M(q) > 0), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 59
  */
 int scara_forward_dynamics(const double *q, const double *v, const double *tau, double *a);

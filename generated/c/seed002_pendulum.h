@@ -59,7 +59,7 @@ int seed002_pendulum_plant_g(const double *x, double *g);
  * in  x        vector[2], model units (x, x', ..., x^(n-1)): plant state (x, x', ..., x^(n-1)) (1)
  * in  u        vector[1], model input unit (e.g. N m): plant input u (1)
  * out xn       vector[1], x^(n) unit: x^(n)
- * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (g(x) > 0 (assumption 2)), SYMREP_ERR_NONFINITE_OUTPUT
+ * returns SYMREP_OK, SYMREP_ERR_NONFINITE_INPUT, SYMREP_ERR_SINGULAR (unless g(x) > 0 (assumption 2)), SYMREP_ERR_NONFINITE_OUTPUT
  * operations: 13
  */
 int seed002_pendulum_plant_forward(const double *x, const double *u, double *xn);

@@ -14,10 +14,37 @@
 #define SYMREP_OK                      0  /* success; outputs written */
 #define SYMREP_ERR_NONFINITE_INPUT     1  /* an input element is NaN or infinite; outputs untouched */
 #define SYMREP_ERR_DOMAIN              2  /* input outside the function's valid domain (e.g. unreachable pose); outputs untouched */
-#define SYMREP_ERR_SINGULAR            3  /* singular configuration (a determinant or divisor at zero); outputs untouched */
+#define SYMREP_ERR_SINGULAR            3  /* singular configuration: a determinant or divisor that must be nonzero (or positive) is not; outputs untouched */
 #define SYMREP_ERR_NONFINITE_OUTPUT    4  /* a result overflowed to NaN/Inf; outputs untouched */
 #define SYMREP_ERR_NOT_CONVERGED       5  /* an iterative solve did not converge; outputs untouched */
 #define SYMREP_ERR_ARGUMENT            6  /* invalid argument (null pointer, parameter out of range); state untouched */
+
+/*
+ * The name and meaning of a status code, e.g. "SYMREP_ERR_DOMAIN: input outside ...", for logs and
+ * error messages; "unknown symrep status" for any other value. Returns a string literal (static
+ * storage, never to be freed or written).
+ */
+static inline const char *symrep_status_string(int status)
+{
+    switch (status) {
+    case SYMREP_OK:
+        return "SYMREP_OK: success; outputs written";
+    case SYMREP_ERR_NONFINITE_INPUT:
+        return "SYMREP_ERR_NONFINITE_INPUT: an input element is NaN or infinite; outputs untouched";
+    case SYMREP_ERR_DOMAIN:
+        return "SYMREP_ERR_DOMAIN: input outside the function's valid domain (e.g. unreachable pose); outputs untouched";
+    case SYMREP_ERR_SINGULAR:
+        return "SYMREP_ERR_SINGULAR: singular configuration: a determinant or divisor that must be nonzero (or positive) is not; outputs untouched";
+    case SYMREP_ERR_NONFINITE_OUTPUT:
+        return "SYMREP_ERR_NONFINITE_OUTPUT: a result overflowed to NaN/Inf; outputs untouched";
+    case SYMREP_ERR_NOT_CONVERGED:
+        return "SYMREP_ERR_NOT_CONVERGED: an iterative solve did not converge; outputs untouched";
+    case SYMREP_ERR_ARGUMENT:
+        return "SYMREP_ERR_ARGUMENT: invalid argument (null pointer, parameter out of range); state untouched";
+    default:
+        return "unknown symrep status";
+    }
+}
 
 /*
  * 1 when all n elements of x are finite (neither NaN nor +-Inf), else 0.
