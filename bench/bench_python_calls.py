@@ -1,0 +1,104 @@
+"""Benchmark: Python-level cost of SCARA M + C + g, symrep.compile's extension against pinocchio.
+
+All in one process, at the same random state, each statement timed with ``timeit`` (best of 40
+short runs, wall clock):
+  * ``symrep.compile("scara").dynamics(q, v)``: the generated CPython extension, fresh outputs;
+  * the same with ``out=`` buffers;
+  * ``NativeFunction("scara_dynamics")(q, v)``: ctypes on generated/build/libsymrep.so (the old path);
+  * ``casadi.Function`` of the same expressions (CasADi's SX virtual machine);
+  * pinocchio's Python bindings: ``crba`` + ``computeCoriolisMatrix`` + ``computeGeneralizedGravity``
+    (the named baseline; ratios are baseline / implementation, > 1 = faster than pinocchio);
+and batches of N = 10 000 states through the extension (one C loop, GIL released), reported per
+state and as the speed-up per state over single extension calls and over single ctypes calls.
+
+Run: ``.venv/bin/python bench/bench_python_calls.py``. Writes out/bench/python_calls.json.
+"""
+
+import json
+import sys
+import timeit
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pinocchio as pin
+from rich.console import Console
+from rich.table import Table
+
+import symrep
+from symrep.codegen.native import GENERATED, NativeFunction
+from symrep.models import load_model
+from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
+
+OUT = Path(__file__).resolve().parents[1] / "out" / "bench"
+BATCH = 10_000
+BASELINE = "pinocchio bindings (crba + coriolis + gravity)"
+
+
+def best_ns(statement, namespace, number, repeat=40):
+    """Best of ``repeat`` runs of ``number`` executions, in ns per execution.
+
+    Many short runs rather than a few long ones: on a shared machine the best short run is the one
+    least disturbed by other processes, for every implementation alike."""
+    return min(timeit.repeat(statement, number=number, repeat=repeat, globals=namespace)) / number * 1e9
+
+
+def single_calls(dyn, q, v):
+    """ns per single call, {implementation: (ns, how it is called)}."""
+    oracle = PinocchioDynamics(load_model("scara"))
+    namespace = {"dyn": dyn.dynamics, "q": q, "v": v, "native": NativeFunction("scara_dynamics"),
+                 "casadi_fn": ca.Function.load(str(GENERATED / "casadi" / "scara_dynamics.casadi")),
+                 "pin": pin, "pm": oracle.model, "pd": oracle.data,
+                 "out": (np.empty((2, 2)), np.empty((2, 2)), np.empty(2))}
+    statements = {
+        "symrep extension, fresh outputs": ("dyn(q, v)", "METH_FASTCALL + numpy C API", 1000),
+        "symrep extension, out= buffers": ("dyn(q, v, out=out)", "METH_FASTCALL + numpy C API", 1000),
+        "symrep ctypes NativeFunction": ("native(q, v)", "ctypes + numpy", 100),
+        "CasADi Function": ("casadi_fn(q, v)", "casadi.Function (SX VM)", 100),
+        BASELINE: ("pin.crba(pm, pd, q); pin.computeCoriolisMatrix(pm, pd, q, v); "
+                   "pin.computeGeneralizedGravity(pm, pd, q)", "pinocchio Python bindings", 200),
+    }
+    return {name: (best_ns(stmt, namespace, number), via) for name, (stmt, via, number) in statements.items()}
+
+
+def batch_calls(dyn, rng):
+    """ns per state for a batch of BATCH states, fresh outputs and out= buffers."""
+    Q, V = rng.uniform(-3, 3, (BATCH, 2)), rng.uniform(-4, 4, (BATCH, 2))
+    namespace = {"dyn": dyn.dynamics, "Q": Q, "V": V,
+                 "out": (np.empty((BATCH, 2, 2)), np.empty((BATCH, 2, 2)), np.empty((BATCH, 2)))}
+    return {"fresh outputs": best_ns("dyn(Q, V)", namespace, 2) / BATCH,
+            "out= buffers": best_ns("dyn(Q, V, out=out)", namespace, 2) / BATCH}
+
+
+def main():
+    OUT.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(0)
+    q, v = rng.uniform(-3, 3, 2), rng.uniform(-4, 4, 2)
+    dyn = symrep.compile("scara")
+    single = single_calls(dyn, q, v)
+    baseline = single[BASELINE][0]
+    table = Table("implementation", "ns/call", "vs pinocchio bindings", "called via",
+                  title="SCARA M + C + g from Python, one state per call")
+    for name, (ns, via) in single.items():
+        table.add_row(name, f"{ns:.0f}", f"{baseline / ns:.2f}x", via)
+    console = Console()
+    console.print(table)
+    batch = batch_calls(dyn, rng)
+    fresh = single["symrep extension, fresh outputs"][0]
+    ctypes_ns = single["symrep ctypes NativeFunction"][0]
+    batch_table = Table("batch of 10 000", "ns/state", "vs single extension call", "vs single ctypes call",
+                        "vs pinocchio bindings", title="SCARA M + C + g, batched (one C loop, GIL released)")
+    for name, ns in batch.items():
+        batch_table.add_row(name, f"{ns:.1f}", f"{fresh / ns:.1f}x", f"{ctypes_ns / ns:.0f}x", f"{baseline / ns:.0f}x")
+    console.print(batch_table)
+    record = {"single_ns": {name: ns for name, (ns, _) in single.items()},
+              "single_speedup_vs_pinocchio": {name: baseline / ns for name, (ns, _) in single.items()},
+              "batch": {"states": BATCH, "ns_per_state": batch,
+                        "speedup_vs_single_extension_call": {k: fresh / ns for k, ns in batch.items()},
+                        "speedup_vs_single_ctypes_call": {k: ctypes_ns / ns for k, ns in batch.items()}}}
+    (OUT / "python_calls.json").write_text(json.dumps(record, indent=2) + "\n")
+    print(f"wrote {OUT / 'python_calls.json'}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
