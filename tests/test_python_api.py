@@ -16,8 +16,13 @@ RNG = np.random.default_rng(12)
 
 
 @pytest.fixture(scope="module")
-def scara(tmp_path_factory):
-    return symrep.compile("scara", cache_dir=tmp_path_factory.mktemp("cache"))
+def cache(tmp_path_factory):
+    return tmp_path_factory.mktemp("cache")
+
+
+@pytest.fixture(scope="module")
+def scara(cache):
+    return symrep.compile("scara", cache_dir=cache)
 
 
 def states(n):
@@ -186,6 +191,27 @@ def test_the_batch_loop_releases_the_gil(scara):
     returned = time.perf_counter()
     sleeper.join()
     assert woke[0] - called < (returned - called) / 2
+
+
+def test_a_second_compile_reuses_the_cached_build(scara, cache):
+    built = sorted(scara.folder.glob("_symrep_*.so"))
+    assert len(built) == 1
+    stamp = built[0].stat().st_mtime_ns
+    again = symrep.compile(symrep.load("scara"), cache_dir=cache)
+    assert again.folder == scara.folder and built[0].stat().st_mtime_ns == stamp
+    assert [p.name for p in (cache / "compiled").iterdir()] == [scara.folder.name]
+
+
+def test_a_failing_build_raises_with_the_compiler_output_and_leaves_no_entry(tmp_path, monkeypatch):
+    monkeypatch.setenv("CC", "false")    # a compiler that always fails (and changes the cache key)
+    with pytest.raises(symrep.SymrepError, match="failed"):
+        symrep.compile("scara", cache_dir=tmp_path)
+    assert list((tmp_path / "compiled").iterdir()) == []
+
+
+def test_an_invalid_model_raises_model_error(tmp_path):
+    with pytest.raises(symrep.ModelError, match="model: must be one of"):
+        symrep.compile("no_such_model", cache_dir=tmp_path)
 
 
 def test_status_meaning_of_singular_reads_as_the_failure():
