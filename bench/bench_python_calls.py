@@ -9,13 +9,17 @@ short runs, wall clock):
   * pinocchio's Python bindings: ``crba`` + ``computeCoriolisMatrix`` + ``computeGeneralizedGravity``
     (the named baseline; ratios are baseline / implementation, > 1 = faster than pinocchio);
 and batches of N = 10 000 states through the extension (one C loop, GIL released), reported per
-state and as the speed-up per state over single extension calls and over single ctypes calls.
+state and as the speed-up per state over single extension calls and over single ctypes calls, next
+to the C-only floor: bench/harness/batch_loop.c calling ``scara_dynamics`` over the same number of
+states with no Python at all (-O2, the generated Makefile's optimisation).
 
 Run: ``.venv/bin/python bench/bench_python_calls.py``. Writes out/bench/python_calls.json.
 """
 
 import json
+import subprocess
 import sys
+import tempfile
 import timeit
 from pathlib import Path
 
@@ -31,6 +35,7 @@ from symrep.models import load_model
 from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
 
 OUT = Path(__file__).resolve().parents[1] / "out" / "bench"
+HARNESS = Path(__file__).resolve().parent / "harness"
 BATCH = 10_000
 BASELINE = "pinocchio bindings (crba + coriolis + gravity)"
 
@@ -70,6 +75,16 @@ def batch_calls(dyn, rng):
             "out= buffers": best_ns("dyn(Q, V, out=out)", namespace, 2) / BATCH}
 
 
+def c_loop_ns():
+    """ns per state of the C-only batch loop (bench/harness/batch_loop.c)."""
+    with tempfile.TemporaryDirectory() as scratch:
+        binary = Path(scratch) / "batch_loop"
+        subprocess.run(["cc", "-std=c99", "-O2", f"-I{GENERATED / 'c'}", str(HARNESS / "batch_loop.c"),
+                        str(GENERATED / "c" / "scara.c"), "-o", str(binary), "-lm"], check=True)
+        result = subprocess.run([str(binary)], check=True, capture_output=True, text=True)
+    return json.loads(result.stdout)["ns_per_state"]
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(0)
@@ -84,6 +99,7 @@ def main():
     console = Console()
     console.print(table)
     batch = batch_calls(dyn, rng)
+    batch["C loop, no Python (floor)"] = c_loop_ns()
     fresh = single["symrep extension, fresh outputs"][0]
     ctypes_ns = single["symrep ctypes NativeFunction"][0]
     batch_table = Table("batch of 10 000", "ns/state", "vs single extension call", "vs single ctypes call",

@@ -3,8 +3,8 @@
 The emitted tree is rendered in memory (the ``symrep emit`` machinery); its bytes, the extension
 template and the toolchain identify a cache folder ``<cache>/compiled/<sha256>``, where the tree is
 written, built with its own Makefile and linked into a CPython extension. A second ``compile`` of
-the same model (in this or a later process) re-derives the model, finds the folder and only imports
-the extension. The folder is assembled under a temporary name and renamed into place, so a failed
+the same model file (same path and content) in the same process reuses the rendered tree; a later
+process derives it again, finds the folder and only imports the extension. The folder is assembled under a temporary name and renamed into place, so a failed
 or concurrent build never leaves a half-built entry.
 """
 
@@ -20,9 +20,11 @@ from symrep.codegen.files import write_tree
 from symrep.codegen.model_units import model_reference, units_for_model
 from symrep.codegen.native import function_entries
 from symrep.errors import SymrepError
+from symrep.models.loading import resolve_model_path
 from symrep.runtime.extension import build_extension, build_signature, extension_source, load_extension, method_name
 
-_LOADED = {}
+_RENDERED = {}   # _model_key -> (rendered files, model name, origin): derive once per process
+_LOADED = {}     # built module path -> imported extension module
 
 
 def cache_root():
@@ -109,22 +111,31 @@ def compile(model, cache_dir=None):  # noqa: A001 - the public name the API docu
     (5, 2, 2)
     """
     reference = model_reference(model)
-    units = units_for_model(reference)
-    files = render_tree(units)
+    key = _model_key(reference)
+    if key not in _RENDERED:
+        units = units_for_model(reference)
+        _RENDERED[key] = (render_tree(units), units[0].model, units[0].origin)
+    files, name, origin = _RENDERED[key]
     digest = source_hash(files)
     root = Path(cache_dir) if cache_dir is not None else cache_root()
     folder = root / "compiled" / digest
     module_name = f"_symrep_{digest[:24]}"
-    name = units[0].model
     path = folder / f"{module_name}{sysconfig.get_config_var('EXT_SUFFIX')}"
-    if digest not in _LOADED:
+    if str(path) not in _LOADED:
         if not path.is_file():
-            _build(root, folder, files, module_name, name, units[0].origin)
-        _LOADED[digest] = load_extension(path, module_name)
+            _build(root, folder, files, module_name, name, origin)
+        _LOADED[str(path)] = load_extension(path, module_name)
     # The stateless functions (manifest ``functions`` and unit solver groups); stateful controllers
     # with a state struct are not wrapped.
     entries = list(function_entries(folder).values())
-    return CompiledModel(name, folder, _LOADED[digest], entries)
+    return CompiledModel(name, folder, _LOADED[str(path)], entries)
+
+
+def _model_key(reference):
+    """In-process memo key of a model's rendered tree: its file's resolved path and content hash
+    (an edited model file is derived again)."""
+    path = resolve_model_path(reference).resolve()
+    return str(path), hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def _build(root, folder, files, module_name, model_name, origin):
