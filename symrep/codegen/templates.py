@@ -14,6 +14,8 @@ from pathlib import Path
 
 import jinja2
 
+from symrep.codegen.c_strings import c_string_literal
+
 TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
 
 # Longest free text kept in one comment; longer text is cut and ends in COMMENT_ELLIPSIS.
@@ -95,6 +97,7 @@ def environment():
     )
     env.filters["c_comment"] = c_comment
     env.filters["c_header_name"] = c_header_name
+    env.filters["c_string"] = c_string_literal
     return env
 
 
