@@ -31,7 +31,7 @@ from rich.table import Table
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from symrep.codegen.native import GENERATED, NativeFunction, manifest  # noqa: E402
+from symrep.runtime.native import GENERATED, NativeFunction, manifest  # noqa: E402
 from symrep.models import load_model  # noqa: E402
 from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics  # noqa: E402
 

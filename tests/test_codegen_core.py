@@ -10,7 +10,7 @@ from symrep.codegen.c_backend import lower
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import read_tree, write_atomically, write_tree
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
-from symrep.codegen.native import NativeFunction
+from symrep.runtime.native import NativeFunction
 from symrep.codegen.op_count import op_count
 from symrep.codegen.unit import EmitUnit
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from symrep.codegen.native import NativeFunction
+from symrep.runtime.native import NativeFunction
 from symrep.oracles.cross_check import cross_check_serial_chain
 
 # 1e-12 relative (norm-relative, see symrep.oracles.cross_check for the C(q, v) scale).

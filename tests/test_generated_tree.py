@@ -12,7 +12,7 @@ import casadi as ca
 import pytest
 
 from symrep.codegen.files import read_tree
-from symrep.codegen.native import GENERATED, load_library
+from symrep.runtime.native import GENERATED, load_library
 
 
 @pytest.fixture(scope="module")

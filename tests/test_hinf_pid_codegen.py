@@ -10,9 +10,9 @@ from symrep.codegen.casadi_backend import casadi_function
 from symrep.codegen.catalog import build_units
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.codegen.units import hinf_pid as unit
+from symrep.apps.hinf_pid import units as unit
 from symrep.control.hinf_pid.law import HinfPid, PidGains, pid_torque
-from symrep.control.hinf_pid.native import NativeHinfPid
+from symrep.runtime.hinf_pid import NativeHinfPid
 from symrep.errors import SymrepError
 
 # C and Python evaluate (35) in a different order (CSE'd product vs numpy): a few ulps apart.

@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 
 from symrep.control.hinf_pid import bound, conditions, symbolic as hs
-from symrep.proofs import hinf_pid
+from symrep.apps.hinf_pid import obligations as hinf_pid
 from symrep.proofs.catalog import all_obligations
 from symrep.proofs.exact import zero_residual
 from symrep.proofs.obligation import PROVED, REFUTED_AS_EXPECTED, discharge

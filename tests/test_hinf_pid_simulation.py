@@ -10,9 +10,9 @@ from symrep.cli.main import main
 from symrep.codegen.catalog import build_units
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.control.hinf_pid import tuning
+from symrep.apps.hinf_pid import tuning
 from symrep.errors import SymrepError
-from symrep.simulation import seed001
+from symrep.apps.hinf_pid import reproduction as seed001
 from symrep.simulation.sweep import SERIAL, run_sweep
 
 # SCARA: light arm, so a short sample time keeps the sampled loop close to the continuous one.
@@ -119,8 +119,8 @@ def test_cli_json_document(generated, capsys, tmp_path):
 def test_motion_simulator_plant_runs_and_its_routh_margin_explains_the_failures():
     """The paper's plant (committed generated/): Table 2's gains are stable, Table 1's first row
     is not -- the linear margin (k + 1/gamma^2) K_P / (lambda_max K_I) says which."""
-    from symrep.codegen.native import GENERATED
-    from symrep.simulation.seed001_plants import start_inertia
+    from symrep.runtime.native import GENERATED
+    from symrep.apps.hinf_pid.plants import start_inertia
 
     settings = seed001.parse_params({"duration": "1.0", "scheduler": SERIAL})
     task = {**{key: settings[key] for key in ("plant", "dt", "substeps", "duration", "controller",

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from symrep.control.hinf_pid import tuning
+from symrep.apps.hinf_pid import tuning
 from symrep.errors import SymrepError
 
 # The paper prints the predicted ratios to 4 decimals: agreement to half a unit of the last digit.

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symrep.codegen.native import GENERATED, load_library
+from symrep.runtime.native import GENERATED, load_library
 from symrep.codegen.units.motion_simulator import kinematics_functions
-from symrep.codegen.native import NativeFunction, function_entries
+from symrep.runtime.native import NativeFunction, function_entries
 from symrep.kinematics.motion_simulator_ik import inverse_kinematics
 from symrep.mechanics.motion_simulator_dynamics import derive_motion_simulator_dynamics
 from symrep.models import load_model

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from symrep.kinematics.motion_simulator_ik import inverse_kinematics
-from symrep.mechanics.motion_simulator_plant import MotionSimulatorPlant
+from symrep.runtime.motion_simulator_plant import MotionSimulatorPlant
 from symrep.models import load_model
 from symrep.oracles.pinocchio_motion_simulator import PinocchioMotionSimulator
 

@@ -6,8 +6,8 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from symrep.errors import DomainError
-from symrep.kinematics.motion_simulator_fk import forward_kinematics
-from symrep.codegen.native import NativeFunction
+from symrep.runtime.motion_simulator_fk import forward_kinematics
+from symrep.runtime.native import NativeFunction
 from symrep.kinematics.motion_simulator_ik import inverse_kinematics, leg_failures
 from symrep.kinematics.workspace import singularity_distance, workspace_map
 from symrep.models import load_model

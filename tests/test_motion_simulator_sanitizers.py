@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from symrep.codegen.native import GENERATED
+from symrep.runtime.native import GENERATED
 
 DRIVER = Path(__file__).with_name("c") / "motion_simulator_fuzz.c"
 SOURCES = [GENERATED / "c" / f"motion_simulator{s}.c" for s in ("", "_dynamics", "_solve")]

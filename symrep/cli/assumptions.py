@@ -27,7 +27,7 @@ def register(subparsers):
 
 def run(args):
     # Imported here so that other verbs do not pay for python-control / mpmath at start-up.
-    from symrep.control.nonlinear_repetitive.assumptions import check_assumptions, satisfied
+    from symrep.proofs.nonlinear_class_assumptions import check_assumptions, satisfied
 
     model = load_model(args.model)
     if model.kind != "nonlinear_class":

@@ -16,10 +16,10 @@ STEPS = [
     ("emit CasADi + C into generated/", "symrep.cli.demo_steps", "emit"),
     ("build the C library (host and Cortex-M4F)", "symrep.cli.demo_steps", "build"),
     ("cross-check C = CasADi = SymPy = pinocchio", "symrep.cli.demo_steps", "cross_check"),
-    ("seed 002: repetitive control simulation vs classic switching", "symrep.simulation.seed002", "demo_rows"),
+    ("seed 002: repetitive control simulation vs classic switching", "symrep.apps.nonlinear_repetitive.reproduction", "demo_rows"),
     ("seed 001: motion simulator IK/FK round trip, dynamics vs pinocchio", "symrep.cli.kinematics", "demo_rows"),
-    ("seed 001: H-infinity PID gain studies, Tables 1-2", "symrep.simulation.seed001", "demo_rows"),
-    ("seed 000: fuzzy-tuned repetitive control of the SCARA, four cases", "symrep.simulation.seed000", "demo_rows"),
+    ("seed 001: H-infinity PID gain studies, Tables 1-2", "symrep.apps.hinf_pid.reproduction", "demo_rows"),
+    ("seed 000: fuzzy-tuned repetitive control of the SCARA, four cases", "symrep.apps.fuzzy_repetitive.reproduction", "demo_rows"),
 ]
 
 

@@ -7,7 +7,7 @@ from symrep.cli.output import progress_bar
 from symrep.codegen.catalog import build_units, unit_labels
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.codegen.native import GENERATED, build_library
+from symrep.runtime.native import GENERATED, build_library
 from symrep.errors import SymrepError
 from symrep.proofs.catalog import all_obligations
 from symrep.proofs.obligation import PASSING, discharge

@@ -84,7 +84,7 @@ def run_ik(args):
 
 
 def run_fk(args):
-    from symrep.kinematics.motion_simulator_fk import forward_kinematics
+    from symrep.runtime.motion_simulator_fk import forward_kinematics
 
     model = _model(args.config)
     theta = [_angle(args.theta11, args.degrees, "theta11"), _angle(args.theta12, args.degrees, "theta12")]
@@ -100,7 +100,7 @@ def run_fk(args):
 
 
 def run_workspace(args):
-    from symrep.kinematics.plots import plot_reference, plot_workspace
+    from symrep.apps.motion_simulator.plots import plot_reference, plot_workspace
     from symrep.kinematics.workspace import workspace_map
 
     model = _model(args.config)
@@ -141,10 +141,10 @@ def demo_rows():
     """``symrep demo`` step: IK/FK round trip, C forward dynamics vs pinocchio's closed loop."""
     import numpy as np
 
-    from symrep.codegen.native import NativeFunction
-    from symrep.kinematics.motion_simulator_fk import forward_kinematics
+    from symrep.runtime.native import NativeFunction
+    from symrep.runtime.motion_simulator_fk import forward_kinematics
     from symrep.kinematics.motion_simulator_ik import inverse_kinematics
-    from symrep.mechanics.motion_simulator_plant import MotionSimulatorPlant
+    from symrep.runtime.motion_simulator_plant import MotionSimulatorPlant
     from symrep.oracles.pinocchio_motion_simulator import PinocchioMotionSimulator
 
     model = _model(DEFAULT_CONFIG)

@@ -19,9 +19,9 @@ from symrep.errors import SymrepError
 
 # target -> "module:function" (see the module docstring for the contract)
 SIMULATIONS = {
-    "seed000": "symrep.simulation.seed000:simulate",
-    "seed002": "symrep.simulation.seed002:simulate",
-    "seed001": "symrep.simulation.seed001:simulate",
+    "seed000": "symrep.apps.fuzzy_repetitive.reproduction:simulate",
+    "seed002": "symrep.apps.nonlinear_repetitive.reproduction:simulate",
+    "seed001": "symrep.apps.hinf_pid.reproduction:simulate",
 }
 
 DEFAULT_OUT = Path("out")

@@ -7,9 +7,9 @@ import importlib
 UNITS = [
     ("scara", "symrep.codegen.units.serial_chain", "scara"),
     ("motion_simulator", "symrep.codegen.units.motion_simulator", "motion_simulator"),
-    ("seed002", "symrep.codegen.units.seed002_controller", "seed002_pendulum"),
-    ("hinf_pid", "symrep.codegen.units.hinf_pid", None),
-    ("seed000", "symrep.codegen.units.seed000_controller", "scara"),
+    ("seed002", "symrep.codegen.units.nonlinear_class", "seed002_pendulum"),
+    ("hinf_pid", "symrep.apps.hinf_pid.units", None),
+    ("seed000", "symrep.apps.fuzzy_repetitive.units", "scara"),
 ]
 
 

@@ -6,6 +6,9 @@ from pathlib import Path
 from symrep.errors import ModelError
 
 DATA_DIR = Path(__file__).with_name("data")
+# Applications ship their models as TOML files under symrep/apps/<app>/models/ (found by this
+# layout convention, without importing the applications).
+APPS_DIR = Path(__file__).resolve().parents[1] / "apps"
 
 
 def _parsers():
@@ -18,9 +21,20 @@ def _parsers():
             "motion_simulator": parse_motion_simulator}
 
 
+def shipped_model_files():
+    """``{name: path}`` of every model file shipped with symrep (core data and applications)."""
+    paths = sorted(DATA_DIR.glob("*.toml")) + sorted(APPS_DIR.glob("*/models/*.toml"))
+    files = {}
+    for path in paths:
+        if path.stem in files:
+            raise ModelError("model", f"shipped name must be unique (also {files[path.stem]})", path.stem, str(path))
+        files[path.stem] = path
+    return files
+
+
 def available_models():
     """Names of the model files shipped with symrep, sorted."""
-    return sorted(p.stem for p in DATA_DIR.glob("*.toml"))
+    return sorted(shipped_model_files())
 
 
 def resolve_model_path(name_or_path):
@@ -36,8 +50,8 @@ def resolve_model_path(name_or_path):
         if not candidate.is_file():
             raise ModelError("model", "must be a shipped model name or an existing .toml file", str(name_or_path))
         return candidate
-    shipped = DATA_DIR / f"{name_or_path}.toml"
-    if shipped.is_file():
+    shipped = shipped_model_files().get(str(name_or_path))
+    if shipped is not None:
         return shipped
     raise ModelError("model", f"must be one of {available_models()} or a path to a .toml file", str(name_or_path))
 

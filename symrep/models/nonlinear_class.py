@@ -5,7 +5,7 @@ State ``x = (x1, ..., xn) = (x, x', ..., x^(n-1))``; ``g`` and ``f`` are SymPy-p
 ``x1..xn``, the reference ``x_d`` a string in ``t``. ``kbar = [k_{n-2}, ..., k_0]`` (5). The
 constants are those of assumptions 1-4 and of the controller (7); their meaning is documented in
 ``docs/seed002.md``. The model states a ``region`` (a box in state space) over which the assumptions
-are checked (:mod:`symrep.control.nonlinear_repetitive.assumptions`).
+are checked (:mod:`symrep.proofs.nonlinear_class_assumptions`).
 """
 
 from dataclasses import dataclass

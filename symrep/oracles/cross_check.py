@@ -15,7 +15,7 @@ import casadi as ca
 import numpy as np
 import sympy as sp
 
-from symrep.codegen.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.codegen.units.serial_chain import serial_chain_functions
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model

@@ -11,13 +11,13 @@ from symrep.models.loading import load_model
 # kind -> module exposing ``obligations(model_ref)``
 MODEL_PROVIDERS = {
     "serial_chain": "symrep.proofs.serial_chain",
-    "nonlinear_class": "symrep.proofs.seed002_model",
+    "nonlinear_class": "symrep.proofs.nonlinear_class",
     "motion_simulator": "symrep.proofs.motion_simulator",
 }
 # shipped models checked by ``symrep check`` with no --model
 DEFAULT_MODELS = ["scara", "seed002_pendulum", "motion_simulator"]
 # modules exposing ``obligations()``
-STANDALONE_PROVIDERS = ["symrep.proofs.seed002", "symrep.proofs.hinf_pid", "symrep.proofs.seed000"]
+STANDALONE_PROVIDERS = ["symrep.apps.nonlinear_repetitive.obligations", "symrep.apps.hinf_pid.obligations", "symrep.apps.fuzzy_repetitive.obligations"]
 
 
 def obligations_for_model(model_ref):

@@ -3,7 +3,7 @@
 from symrep.control.nonlinear_repetitive.law import control_law
 from symrep.control.nonlinear_repetitive.plant import forward_map
 from symrep.models import load_model
-from symrep.proofs.seed002_model import reference_input
+from symrep.proofs.nonlinear_class import reference_input
 
 
 def describe(model_ref, numeric=False):

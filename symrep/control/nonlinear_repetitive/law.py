@@ -1,5 +1,5 @@
 """The repetitive controller (7) of seed 002 as SymPy expressions, in the form the proof checks
-(:mod:`symrep.proofs.seed002`) settled.
+(:mod:`symrep.apps.nonlinear_repetitive.obligations`) settled.
 
 Error coordinates (5): ``E = x - x_d`` (the full state error ``(e, e', ..., e^(n-1))``),
 ``ebar = [e^(n-2), ..., e', e]``, ``z = e^(n-1) + kbar^T ebar``.

@@ -12,13 +12,13 @@ from symrep.codegen.casadi_backend import casadi_function
 from symrep.codegen.catalog import build_units
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.codegen.native import NativeFunction
-from symrep.codegen.units.seed002_controller import build_unit, plant_functions
+from symrep.runtime.native import NativeFunction
+from symrep.codegen.units.nonlinear_class import build_unit, plant_functions
 from symrep.control.nonlinear_repetitive.controller import RepetitiveController
-from symrep.control.nonlinear_repetitive.generated import GeneratedController
+from symrep.runtime.nonlinear_repetitive import GeneratedController
 from symrep.models import load_model
 from symrep.models.loading import DATA_DIR
-from symrep.simulation.seed002_loop import run_closed_loop
+from symrep.simulation.nonlinear_class_loop import run_closed_loop
 
 SIL_TOLERANCE = 1e-9   # issue 6: closed loop with the generated controller vs Python
 

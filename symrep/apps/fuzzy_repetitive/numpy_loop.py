@@ -8,11 +8,11 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from symrep.codegen.native import GENERATED
-from symrep.control.seed000_design import KD, KP, PERIOD, SAMPLE_TIME
+from symrep.runtime.native import GENERATED
+from symrep.apps.fuzzy_repetitive.design import KD, KP, PERIOD, SAMPLE_TIME
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model
-from symrep.simulation.seed000 import initial_state, mu_hat, python_controllers
+from symrep.apps.fuzzy_repetitive.reproduction import initial_state, mu_hat, python_controllers
 
 
 @lru_cache(maxsize=None)
@@ -25,7 +25,7 @@ def plant_functions(model_ref="scara"):
 
 
 def run_numpy(gf, tuning, periods, substeps, generated_dir=GENERATED, gf_perturbed="printed"):
-    """One case; the same outputs as :func:`symrep.simulation.seed000.run_native`."""
+    """One case; the same outputs as :func:`symrep.apps.fuzzy_repetitive.reproduction.run_native`."""
     M_fn, C_fn, F_fn = plant_functions()
     mu = mu_hat(generated_dir).reshape(2, 2)
     omega, kp, kd = np.pi / 2, float(KP), float(KD)

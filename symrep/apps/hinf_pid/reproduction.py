@@ -1,13 +1,13 @@
 """``symrep simulate seed001``: the gain studies of Tables 1 and 2 of seed 001 (Hong 2007).
 
-Every table row is one independent closed-loop run (:mod:`symrep.simulation.seed001_loop`): the
+Every table row is one independent closed-loop run (:mod:`symrep.apps.hinf_pid.loop`): the
 plant's generated forward dynamics with Coulomb + viscous friction at the motors (the paper's
 disturbance), the quintic reference through the IK, the generated C PID (35) in the loop. The
 runs go through :func:`symrep.simulation.sweep.run_sweep` (Dask; local cluster by default).
 
 Reported per row: ``x_norm`` (the paper's L2 norm of x = [int e, e, e'] over the run),
 ``e_inf`` (largest joint error), the ratios to the row above, the predicted ratio of (41) (Table 1)
-or (46) (Table 2), the quasi-static ratio (see :func:`symrep.control.hinf_pid.tuning.quasi_static_ratio`)
+or (46) (Table 2), the quasi-static ratio (see :func:`symrep.apps.hinf_pid.tuning.quasi_static_ratio`)
 and the paper's printed values. Angles in degrees (``--param units=rad`` for radians).
 
 ``--param`` keys (all optional): see :data:`PARAMS`.
@@ -18,12 +18,12 @@ from pathlib import Path
 import numpy as np
 
 from symrep.cli.output import progress_bar
-from symrep.codegen.native import GENERATED, build_library
-from symrep.control.hinf_pid import tuning
+from symrep.runtime.native import GENERATED, build_library
+from symrep.apps.hinf_pid import tuning
 from symrep.control.hinf_pid.law import PidGains
 from symrep.errors import SymrepError
-from symrep.simulation.seed001_loop import closed_loop, make_controller
-from symrep.simulation.seed001_plants import PLANTS, make_plant, start_inertia
+from symrep.apps.hinf_pid.loop import closed_loop, make_controller
+from symrep.apps.hinf_pid.plants import PLANTS, make_plant, start_inertia
 from symrep.simulation.sweep import run_sweep
 
 PARAMS = {
@@ -262,7 +262,7 @@ def simulate(out_dir=None, params=None):
         "tables": human_tables(table1, table2, settings["units"]),
     }
     if out_dir is not None:
-        from symrep.simulation.seed001_plots import write_plots
+        from symrep.apps.hinf_pid.plots import write_plots
         document["plots"] = [str(p) for p in write_plots(Path(out_dir), outcomes[:n1],
                                                          outcomes[n1:], settings)]
     return document

@@ -9,8 +9,8 @@ import sympy as sp
 from hypothesis import given, settings, strategies as st
 
 from symrep.cli.main import main
-from symrep.control.nonlinear_repetitive.assumptions import check_assumptions, hurwitz, satisfied
-from symrep.control.nonlinear_repetitive.interval import enclosure
+from symrep.proofs.nonlinear_class_assumptions import check_assumptions, hurwitz, satisfied
+from symrep.algebra.interval import enclosure
 from symrep.models import load_model
 
 

@@ -7,7 +7,7 @@ import pytest
 
 from symrep.cli.main import main
 from symrep.errors import SymrepError
-from symrep.simulation.seed002 import simulate
+from symrep.apps.nonlinear_repetitive.reproduction import simulate
 
 
 @pytest.fixture(scope="module")

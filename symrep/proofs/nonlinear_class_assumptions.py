@@ -22,11 +22,11 @@ import numpy as np
 import sympy as sp
 from sympy.calculus.util import function_range
 
-from symrep.control.nonlinear_repetitive.interval import (UnsupportedExpression, bounds_over_box,
+from symrep.algebra.interval import (UnsupportedExpression, bounds_over_box,
                                                           sampled_extremes)
 from symrep.control.nonlinear_repetitive.law import exact
 from symrep.proofs.exact import zero_residual
-from symrep.proofs.seed002_model import reference_input
+from symrep.proofs.nonlinear_class import reference_input
 
 SPLITS = {1: 4000, 2: 64, 3: 16}     # interval sub-boxes per axis, by dimension
 SAMPLES = {1: 20001, 2: 401, 3: 61}  # witness grid points per axis, by dimension

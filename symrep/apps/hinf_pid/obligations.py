@@ -9,7 +9,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from symrep.control.hinf_pid import bound, conditions, symbolic as hs, tuning
+from symrep.apps.hinf_pid import tuning
+from symrep.control.hinf_pid import bound, conditions, symbolic as hs
 from symrep.proofs.exact import equal, positivity_certificate, zero_residual
 from symrep.proofs.obligation import Obligation, Verdict
 

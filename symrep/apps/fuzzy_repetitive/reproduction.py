@@ -13,11 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from symrep.codegen.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.control.repetitive_controller import RepetitiveController
-from symrep.control.seed000_design import PERIOD, SAMPLE_TIME, controller_designs
+from symrep.apps.fuzzy_repetitive.design import PERIOD, SAMPLE_TIME, controller_designs
 from symrep.errors import SymrepError
-from symrep.simulation.seed000_native import (CONTROLLER, builtin_config, check, library, pointer,
+from symrep.apps.fuzzy_repetitive.native import (CONTROLLER, builtin_config, check, library, pointer,
                                               structures)
 
 CASES = (("exact", "fixed"), ("exact", "fuzzy"), ("perturbed", "fixed"), ("perturbed", "fuzzy"))
@@ -195,8 +195,8 @@ def _params(params):
 def simulate(out_dir=None, params=None, generated_dir=GENERATED):
     """``symrep simulate seed000``: the four cases, SIL match, step-halving check, plots."""
     from symrep.cli.output import progress_bar
-    from symrep.simulation.seed000_numpy import run_numpy
-    from symrep.simulation.seed000_plots import write_plots
+    from symrep.apps.fuzzy_repetitive.numpy_loop import run_numpy
+    from symrep.apps.fuzzy_repetitive.plots import write_plots
 
     p = _params(params)
     periods, substeps, variant = p["periods"], p["substeps"], p["gf_perturbed"]

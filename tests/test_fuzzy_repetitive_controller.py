@@ -13,10 +13,10 @@ import skfuzzy
 from symrep.cli.main import main
 from symrep.control.fuzzy_tuner import FuzzyTuner
 from symrep.control.repetitive_controller import RepetitiveController
-from symrep.control.seed000_design import controller_designs
+from symrep.apps.fuzzy_repetitive.design import controller_designs
 from symrep.errors import DomainError, SymrepError
-from symrep.simulation.seed000 import run_native, run_python_controller
-from symrep.simulation.seed000_native import NativeController, builtin_config, structures
+from symrep.apps.fuzzy_repetitive.reproduction import run_native, run_python_controller
+from symrep.apps.fuzzy_repetitive.native import NativeController, builtin_config, structures
 
 
 def _skfuzzy_exponent(tuner, E, dE):

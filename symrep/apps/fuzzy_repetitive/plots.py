@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from symrep.codegen.files import write_atomically  # noqa: E402
-from symrep.control.seed000_design import PERIOD, PERIOD_S  # noqa: E402
+from symrep.apps.fuzzy_repetitive.design import PERIOD, PERIOD_S  # noqa: E402
 
 FIGURE = {("exact", "fixed"): 8, ("exact", "fuzzy"): 9, ("perturbed", "fixed"): 10,
           ("perturbed", "fuzzy"): 11}

@@ -13,9 +13,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from symrep.codegen.native import NativeFunction
+from symrep.runtime.native import NativeFunction
 from symrep.errors import SymrepError
-from symrep.simulation.seed001_loop import Plant, Reference, joint_quintic, native_forward_dynamics
+from symrep.apps.hinf_pid.loop import Plant, Reference, joint_quintic, native_forward_dynamics
 
 SCARA_MOVE = ((0.0, 0.0), (1.0, 1.5), 0.8)        # rad, rad, s
 SCARA_DURATION = 1.0

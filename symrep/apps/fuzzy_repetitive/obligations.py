@@ -8,7 +8,7 @@ import sympy as sp
 
 from symrep.control.discretisation import DiscretePlant, discrete_plant, s, z, zoh_discretise
 from symrep.control.feedforward import design_feedforward, zpetc_from_factors, zpetc_target
-from symrep.control.seed000_design import paper_plant, perturbed_feedforward_coefficients
+from symrep.apps.fuzzy_repetitive.design import paper_plant, perturbed_feedforward_coefficients
 from symrep.proofs.exact import equal, zero_residual
 from symrep.proofs.obligation import Obligation, Verdict
 

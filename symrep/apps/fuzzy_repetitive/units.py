@@ -17,7 +17,7 @@ from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
 from symrep.control.computed_torque import computed_torque, reference
 from symrep.control.fuzzy_tuner import FuzzyTuner
-from symrep.control.seed000_design import KD, KP, PERIOD_S, controller_designs
+from symrep.apps.fuzzy_repetitive.design import KD, KP, PERIOD_S, controller_designs
 from symrep.models import load_model
 
 NAME = "seed000"

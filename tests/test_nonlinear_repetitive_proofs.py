@@ -7,10 +7,10 @@ import pytest
 import sympy as sp
 
 from symrep.cli.main import main
-from symrep.proofs import seed002
+from symrep.apps.nonlinear_repetitive import obligations as seed002
 from symrep.proofs.nonnegativity import certified_nonnegative, manifestly_nonnegative, refuted_at
 from symrep.proofs.obligation import PROVED, REFUTED_AS_EXPECTED, discharge
-from symrep.proofs.seed002_model import check_periodic, obligations as model_obligations
+from symrep.proofs.nonlinear_class import check_periodic, obligations as model_obligations
 from symrep.models import load_model
 
 ERRATA = {"eq6_printed_literal", "eq9_uf_printed", "eq9_cross_term_needs_full_error", "eq11_printed",

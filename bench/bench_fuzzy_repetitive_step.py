@@ -18,9 +18,9 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from symrep.codegen.native import GENERATED, build_library
-from symrep.simulation.seed000 import CASES, DEFAULTS, run_native
-from symrep.simulation.seed000_numpy import run_numpy
+from symrep.runtime.native import GENERATED, build_library
+from symrep.apps.fuzzy_repetitive.reproduction import CASES, DEFAULTS, run_native
+from symrep.apps.fuzzy_repetitive.numpy_loop import run_numpy
 
 HERE = Path(__file__).resolve().parent
 

@@ -9,7 +9,7 @@ import ctypes
 
 import numpy as np
 
-from symrep.codegen.native import GENERATED, load_library, manifest
+from symrep.runtime.native import GENERATED, load_library, manifest
 from symrep.codegen.status import raise_for_status, status_name
 from symrep.errors import SymrepError
 

@@ -24,8 +24,8 @@ from symrep.control.nonlinear_repetitive.controller import RepetitiveController,
 from symrep.control.nonlinear_repetitive.plant import Plant
 from symrep.errors import SymrepError
 from symrep.models import load_model
-from symrep.proofs.seed002_model import reference_input
-from symrep.simulation.seed002_loop import run_closed_loop
+from symrep.proofs.nonlinear_class import reference_input
+from symrep.simulation.nonlinear_class_loop import run_closed_loop
 
 DEFAULT_MODEL = "seed002_pendulum"
 PARAMS = {"model": "shipped model name or TOML path of kind nonlinear_class",
@@ -188,7 +188,7 @@ def simulate(out_dir=None, params=None):
     }
     result["tables"] = _tables(result)
     if out_dir is not None:
-        from symrep.simulation.seed002_plots import write_plots
+        from symrep.apps.nonlinear_repetitive.plots import write_plots
         result["plots"] = [str(p) for p in write_plots(Path(out_dir), model, runs, result)]
     return result
 

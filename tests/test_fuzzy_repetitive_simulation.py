@@ -4,12 +4,12 @@ independent NumPy loop, and the convergence-time / envelope measures."""
 import numpy as np
 import sympy as sp
 
-from symrep.codegen.native import NativeFunction
+from symrep.runtime.native import NativeFunction
 from symrep.control.computed_torque import computed_torque, reference
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model
-from symrep.simulation.seed000 import convergence_times, envelope, mu_hat, run_native
-from symrep.simulation.seed000_numpy import run_numpy
+from symrep.apps.fuzzy_repetitive.reproduction import convergence_times, envelope, mu_hat, run_native
+from symrep.apps.fuzzy_repetitive.numpy_loop import run_numpy
 
 
 def test_generated_reference_and_computed_torque_match_sympy():

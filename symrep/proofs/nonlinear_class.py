@@ -1,10 +1,10 @@
 """Proof obligations of one seed-002 model file (kind ``nonlinear_class``): the error equation (6)
 for the model's own f and g, periodicity of x_d and u_d (assumptions 3, 4), and that the
-controller symrep emits for it is the form of (7) that :mod:`symrep.proofs.seed002` proves.
+controller symrep emits for it is the form of (7) that :mod:`symrep.apps.nonlinear_repetitive.obligations` proves.
 
 Assumption *bounds* (g_l <= g <= g_u, Lipschitz constants, gain condition) are not obligations:
 they are reported by ``symrep assumptions MODEL``
-(:mod:`symrep.control.nonlinear_repetitive.assumptions`).
+(:mod:`symrep.proofs.nonlinear_class_assumptions`).
 """
 
 from functools import lru_cache

@@ -14,9 +14,9 @@ from typing import Callable
 
 import numpy as np
 
-from symrep.codegen.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.control.hinf_pid.law import HinfPid
-from symrep.control.hinf_pid.native import NativeHinfPid
+from symrep.runtime.hinf_pid import NativeHinfPid
 from symrep.errors import SymrepError
 from symrep.simulation.integrators import rk4_step
 
@@ -70,7 +70,7 @@ def native_forward_dynamics(function_name, joints, generated_dir=GENERATED):
 
     It may be a core-lowered function or one rendered from a unit's own templates (e.g. the motion
     simulator's forward dynamics with its Newton forward kinematics inside): both are in the
-    manifest, so :class:`~symrep.codegen.native.NativeFunction` calls either.
+    manifest, so :class:`~symrep.runtime.native.NativeFunction` calls either.
     """
     function = NativeFunction(function_name, generated_dir)
 

@@ -13,11 +13,11 @@ from symrep.control.discretisation import (continuous_plant, discrete_plant, s, 
 from symrep.control.feedforward import design_feedforward, tracking_response
 from symrep.control.repetitive import (admissible_gain_range, design_repetitive_controller,
                                        zero_phase_lowpass)
-from symrep.control.seed000_design import (PRINTED_24, error_dynamics, exact_feedforward,
+from symrep.apps.fuzzy_repetitive.design import (PRINTED_24, error_dynamics, exact_feedforward,
                                            paper_plant, perturbed_feedforward)
 from symrep.errors import DomainError, SymrepError
 from symrep.proofs.obligation import PASSING, REFUTED_AS_EXPECTED, discharge
-from symrep.proofs.seed000 import obligations
+from symrep.apps.fuzzy_repetitive.obligations import obligations
 
 PLANTS = [  # (G(s) descending num, den, dt)
     ([1], [1, 25.452, 324], 0.04),          # (23) with Kd = 25.452: complex poles

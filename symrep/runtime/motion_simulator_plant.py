@@ -10,7 +10,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from symrep.codegen.native import GENERATED
+from symrep.runtime.native import GENERATED
 from symrep.errors import DomainError, SymrepError
 
 _NAMES = ("mass_matrix", "coriolis_matrix", "gravity", "friction", "dynamics", "inverse_dynamics",
