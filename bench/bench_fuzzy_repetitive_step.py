@@ -1,7 +1,7 @@
-"""Benchmark of seed 000's generated code (run: .venv/bin/python bench/bench_seed000_step.py).
+"""Benchmark of Kim, Kim & Ahn's generated code (run: .venv/bin/python bench/bench_fuzzy_repetitive_step.py).
 
-1. ns per ``seed000_rc_step`` (one axis, one sample) for the four built-in configurations, timed in
-   C by ``bench/seed000_step_harness.c`` linked against ``generated/build/libsymrep.a``, next to the
+1. ns per ``fuzzy_repetitive_step`` (one axis, one sample) for the four built-in configurations, timed in
+   C by ``bench/fuzzy_repetitive_step_harness.c`` linked against ``generated/build/libsymrep.a``, next to the
    named baseline measured in the same process: the bare recurrence u(k) = u(k-N) + k_r e(k-N+N2).
    Target: <= 100 ns per axis per sample.
 2. Wall time of the four-case closed-loop simulation (25 periods each) in generated C, against the
@@ -31,7 +31,7 @@ def step_timings():
     with tempfile.TemporaryDirectory() as scratch:
         exe = Path(scratch) / "harness"
         subprocess.run(["cc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic",
-                        f"-I{GENERATED / 'c'}", str(HERE / "seed000_step_harness.c"),
+                        f"-I{GENERATED / 'c'}", str(HERE / "fuzzy_repetitive_step_harness.c"),
                         str(GENERATED / "build" / "libsymrep.a"), "-lm", "-o", str(exe)], check=True)
         lines = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout
     return {name: float(value) for name, value in (line.split() for line in lines.splitlines())}
@@ -55,7 +55,7 @@ def main():
     console = Console()
     steps = step_timings()
     base = steps.pop("baseline_bare_recurrence")
-    table = Table("configuration", "ns / step", "x baseline", title="seed000_rc_step (one axis)")
+    table = Table("configuration", "ns / step", "x baseline", title="fuzzy_repetitive_step (one axis)")
     table.add_row("baseline: bare recurrence (7)", f"{base:.2f}", "1.00")
     for name, ns in steps.items():
         table.add_row(name, f"{ns:.2f}", f"{ns / base:.2f}")
@@ -65,7 +65,7 @@ def main():
     sim = Table("loop", "four cases, 25 periods (s)", "speed-up", title="closed-loop simulation")
     sim.add_row(f"plain NumPy loop (baseline; {numpy_periods} periods run, scaled)",
                 f"{numpy_seconds:.2f}", "1")
-    sim.add_row("generated C (seed000_sim_run)", f"{c_seconds:.3f}", f"{numpy_seconds / c_seconds:.0f}")
+    sim.add_row("generated C (fuzzy_repetitive_simulation_run)", f"{c_seconds:.3f}", f"{numpy_seconds / c_seconds:.0f}")
     console.print(sim)
 
 

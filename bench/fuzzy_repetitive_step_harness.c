@@ -1,6 +1,6 @@
 /*
- * Timing harness for bench_seed000_step.py (hand-written, not generated): ns per call of the
- * generated seed000_rc_step for each built-in configuration, and of a named baseline, the bare
+ * Timing harness for bench_fuzzy_repetitive_step.py (hand-written, not generated): ns per call of the
+ * generated fuzzy_repetitive_step for each built-in configuration, and of a named baseline, the bare
  * repetitive recurrence u(k) = u(k - N) + k_r e(k - N + N2) over a ring buffer (no G_f, no checks,
  * no tuner), measured in the same process. Prints one line per measurement: "<name> <ns/step>".
  * Without a plant the repetitive memory integrates its input period after period, so the state is
@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <time.h>
 
-#include "seed000_rc.h"
+#include "fuzzy_repetitive_controller.h"
 
 #define INPUTS 1024
 #define RESET_EVERY 1000
@@ -24,21 +24,21 @@ static double now_ns(void)
 
 static double inputs[INPUTS];
 
-static double bench_config(const char *name, const seed000_rc_config *cfg, long steps, double *sink)
+static double bench_config(const char *name, const fuzzy_repetitive_config *cfg, long steps, double *sink)
 {
-    seed000_rc_state s;
+    fuzzy_repetitive_state s;
     double u = 0.0, start, stop;
     long k;
-    if (seed000_rc_init(&s, cfg) != SYMREP_OK) {
+    if (fuzzy_repetitive_init(&s, cfg) != SYMREP_OK) {
         fprintf(stderr, "%s: init failed\n", name);
         return -1.0;
     }
     start = now_ns();
     for (k = 0; k < steps; ++k) {
-        if (k % RESET_EVERY == 0 && seed000_rc_reset(&s) != SYMREP_OK) {
+        if (k % RESET_EVERY == 0 && fuzzy_repetitive_reset(&s) != SYMREP_OK) {
             return -1.0;
         }
-        if (seed000_rc_step(&s, inputs[k & (INPUTS - 1)], &u) != SYMREP_OK) {
+        if (fuzzy_repetitive_step(&s, inputs[k & (INPUTS - 1)], &u) != SYMREP_OK) {
             fprintf(stderr, "%s: step failed\n", name);
             return -1.0;
         }
@@ -85,10 +85,10 @@ int main(void)
         inputs[i] = 0.01 * (double)((i * 7919) % 200 - 100) / 100.0;
     }
     printf("baseline_bare_recurrence %.3f\n", bench_bare(steps, &sink));
-    printf("exact_fixed %.3f\n", bench_config("exact_fixed", &seed000_rc_exact_fixed, steps, &sink));
-    printf("exact_fuzzy %.3f\n", bench_config("exact_fuzzy", &seed000_rc_exact_fuzzy, steps, &sink));
-    printf("perturbed_fixed %.3f\n", bench_config("perturbed_fixed", &seed000_rc_perturbed_fixed, steps, &sink));
-    printf("perturbed_fuzzy %.3f\n", bench_config("perturbed_fuzzy", &seed000_rc_perturbed_fuzzy, steps, &sink));
+    printf("exact_fixed %.3f\n", bench_config("exact_fixed", &fuzzy_repetitive_exact_fixed, steps, &sink));
+    printf("exact_fuzzy %.3f\n", bench_config("exact_fuzzy", &fuzzy_repetitive_exact_fuzzy, steps, &sink));
+    printf("perturbed_fixed %.3f\n", bench_config("perturbed_fixed", &fuzzy_repetitive_perturbed_fixed, steps, &sink));
+    printf("perturbed_fuzzy %.3f\n", bench_config("perturbed_fuzzy", &fuzzy_repetitive_perturbed_fuzzy, steps, &sink));
     fprintf(stderr, "checksum %g\n", sink);
     return 0;
 }

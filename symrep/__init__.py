@@ -1,10 +1,9 @@
 """symrep: derive, prove and emit the models and controllers of three published control designs.
 
-The package reads as the pipeline:
-
-``models`` (parameters as TOML data) -> ``mechanics`` / control derivations (SymPy)
--> ``proofs`` (exact symbolic obligations) -> ``codegen`` (CasADi and C backends)
--> ``generated/`` (the committed C library, CasADi functions and manifest).
+A generic core that knows no paper -- ``models`` (kinds, validation), ``algebra``, ``mechanics``,
+``kinematics``, ``control``, ``proofs``, ``codegen`` (CasADi and C backends), ``runtime`` (calling
+generated code), ``simulation`` -- and one package per paper under ``apps`` that registers itself
+through one :class:`symrep.application.Application` (see docs/architecture.md).
 """
 
 __version__ = "0.1.0"

@@ -6,7 +6,7 @@ import pytest
 
 from symrep.cli import check as check_module
 from symrep.cli.main import main
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 from symrep.proofs.obligation import Obligation, Verdict
 
 
@@ -50,9 +50,9 @@ def test_derive_json_prints_the_symbolic_dynamics(capsys):
 
 def test_bad_model_is_a_clear_error_and_emit_writes_nothing(capsys, tmp_path):
     bad = tmp_path / "bad.toml"
-    bad.write_text((DATA_DIR / "scara.toml").read_text().replace("mass = 6.5225", "mass = -1.0"))
+    bad.write_text(resolve_model_path("scara").read_text().replace("mass = 6.5225", "mass = -1.0"))
     out_dir = tmp_path / "out"
-    code, _, err = run(capsys, "emit", "--unit", "scara", "--model", f"scara={bad}", "--out", str(out_dir))
+    code, _, err = run(capsys, "emit", str(bad), "--out", str(out_dir))
     assert code == 2 and "joints[0].link.mass" in err and "> 0" in err
     assert not out_dir.exists()
     code, _, err = run(capsys, "derive", str(tmp_path / "missing.toml"))
@@ -60,14 +60,14 @@ def test_bad_model_is_a_clear_error_and_emit_writes_nothing(capsys, tmp_path):
 
 
 def test_emit_refuses_a_partial_emit_into_the_committed_tree(capsys):
-    code, _, err = run(capsys, "emit", "--unit", "scara")
+    code, _, err = run(capsys, "emit", "scara")
     assert code == 2 and "--out" in err
 
 
 def test_emit_a_user_model_into_another_folder(capsys, tmp_path):
     mine = tmp_path / "mine.toml"
-    mine.write_text((DATA_DIR / "scara.toml").read_text().replace('name = "scara"', 'name = "mine"'))
-    code, _, _ = run(capsys, "emit", "--unit", "scara", "--model", f"scara={mine}", "--out", str(tmp_path / "g"))
+    mine.write_text(resolve_model_path("scara").read_text().replace('name = "scara"', 'name = "mine"'))
+    code, _, _ = run(capsys, "emit", str(mine), "--out", str(tmp_path / "g"))
     manifest = json.loads((tmp_path / "g" / "manifest.json").read_text())
     assert code == 0 and {f["name"] for f in manifest["functions"]} >= {"mine_mass_matrix", "mine_dynamics"}
     assert "mine.toml" in (tmp_path / "g" / "c" / "mine.c").read_text()
@@ -78,8 +78,8 @@ def test_simulate_scheduler_flag_reaches_the_target(capsys, monkeypatch):
 
     seen = {}
     monkeypatch.setattr(simulate_module, "resolve",
-                        lambda target: lambda out_dir, params: seen.update(params) or {"ok": True})
-    code, out, _ = run(capsys, "simulate", "seed001", "--no-plots", "--json", "--scheduler", "tcp://127.0.0.1:8786")
+                        lambda target: lambda out_dir, params, progress: seen.update(params) or {"ok": True})
+    code, out, _ = run(capsys, "simulate", "hinf-pid", "--no-plots", "--json", "--scheduler", "tcp://127.0.0.1:8786")
     assert code == 0 and seen == {"scheduler": "tcp://127.0.0.1:8786"} and json.loads(out) == {"ok": True}
-    code, _, err = run(capsys, "simulate", "seed001", "--scheduler", "tcp://a:1", "--param", "scheduler=tcp://b:2")
+    code, _, err = run(capsys, "simulate", "hinf-pid", "--scheduler", "tcp://a:1", "--param", "scheduler=tcp://b:2")
     assert code == 2 and "once" in err

@@ -1,4 +1,4 @@
-"""Seed 000 controller: fuzzy tuner vs scikit-fuzzy, Python controller (7), generated C controller
+"""Kim, Kim & Ahn controller: fuzzy tuner vs scikit-fuzzy, Python controller (7), generated C controller
 vs Python (SIL), bad input, and a short closed-loop run through ``symrep simulate``."""
 
 import ctypes
@@ -141,7 +141,7 @@ def test_closed_loop_sil_generated_equals_python_controller():
 
 
 def test_simulate_cli_json_shape(capsys, tmp_path):
-    assert main(["simulate", "seed000", "--json", "--out", str(tmp_path), "--param", "periods=3",
+    assert main(["simulate", "fuzzy-repetitive", "--json", "--out", str(tmp_path), "--param", "periods=3",
                  "--param", "substeps=10", "--param", "sil=0", "--param", "halving_check=0"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert [(c["gf"], c["tuning"]) for c in doc["cases"]] == [
@@ -149,7 +149,7 @@ def test_simulate_cli_json_shape(capsys, tmp_path):
     for case in doc["cases"]:
         assert len(case["convergence_time_s"]) == 2 and len(case["final_gain"]) == 2
     assert len(doc["plots"]) == 5 and all((tmp_path / p).exists() for p in doc["plots"])
-    assert main(["simulate", "seed000", "--param", "periods=1"]) == 2
+    assert main(["simulate", "fuzzy-repetitive", "--param", "periods=1"]) == 2
     assert "periods: must be an integer in [3, 200]" in capsys.readouterr().err
 
 

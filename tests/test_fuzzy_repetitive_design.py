@@ -1,4 +1,4 @@
-"""Seed 000 design chain: exact ZOH, perfect tracking / ZPETC, admissible k_r, proofs, zpetc CLI."""
+"""Kim, Kim & Ahn design chain: exact ZOH, perfect tracking / ZPETC, admissible k_r, proofs, zpetc CLI."""
 
 import json
 
@@ -139,7 +139,7 @@ def test_gain_outside_the_range_is_refused_with_the_range():
         design_repetitive_controller(exact_feedforward(), 1, 0.3, q=zero_phase_lowpass(1))
 
 
-def test_seed000_obligations_pass_and_the_27_erratum_is_confirmed():
+def test_fuzzy_repetitive_obligations_pass_and_the_27_erratum_is_confirmed():
     results = {o.name: discharge(o) for o in obligations()}
     assert all(r.status in PASSING for r in results.values()), {
         n: (r.status, r.detail, r.residual) for n, r in results.items() if r.status not in PASSING}

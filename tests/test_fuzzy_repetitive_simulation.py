@@ -1,4 +1,4 @@
-"""Seed 000 simulation pieces: generated reference/computed torque vs SymPy, the C loop vs the
+"""Kim, Kim & Ahn simulation pieces: generated reference/computed torque vs SymPy, the C loop vs the
 independent NumPy loop, and the convergence-time / envelope measures."""
 
 import numpy as np
@@ -15,7 +15,7 @@ from symrep.apps.fuzzy_repetitive.numpy_loop import run_numpy
 def test_generated_reference_and_computed_torque_match_sympy():
     t = sp.Symbol("t")
     exprs = reference(t, 1, sp.pi / 2)
-    (qd, vd, ad), status = NativeFunction("seed000_reference")([1.3])
+    (qd, vd, ad), status = NativeFunction("fuzzy_repetitive_reference")([1.3])
     assert status == "SYMREP_OK"
     for got, expr in zip((qd, vd, ad), exprs):
         expected = float(expr.subs(t, sp.Rational(13, 10)))
@@ -23,7 +23,7 @@ def test_generated_reference_and_computed_torque_match_sympy():
     rng = np.random.default_rng(1)
     q, v, qd, vd, ad, ur = (rng.normal(size=2) for _ in range(6))
     mu = rng.normal(size=(2, 2))
-    (tau,), status = NativeFunction("seed000_computed_torque")(q, v, qd, vd, ad, ur, mu)
+    (tau,), status = NativeFunction("fuzzy_repetitive_computed_torque")(q, v, qd, vd, ad, ur, mu)
     expected = computed_torque(*(sp.Matrix(x) for x in (q, v, qd, vd, ad, ur)), sp.Matrix(mu),
                                [324.0] * 2, [25.452] * 2)
     assert status == "SYMREP_OK"

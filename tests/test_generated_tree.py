@@ -33,7 +33,7 @@ def test_committed_generated_tree_is_byte_for_byte_what_emit_produces(fresh_emit
 
 def test_emit_check_reports_staleness(tmp_path):
     # One unit is enough to exercise --check (the full tree is compared in the test above).
-    emit = [sys.executable, "-m", "symrep.cli.main", "emit", "--unit", "scara", "--out", str(tmp_path)]
+    emit = [sys.executable, "-m", "symrep.cli.main", "emit", "scara", "--out", str(tmp_path)]
     subprocess.run(emit, check=True, capture_output=True)
     assert subprocess.run(emit + ["--check"], capture_output=True).returncode == 0
     (tmp_path / "c" / "scara.c").write_text("/* edited by hand */\n")

@@ -7,7 +7,6 @@ import pytest
 import sympy as sp
 
 from symrep.codegen.casadi_backend import casadi_function
-from symrep.codegen.catalog import build_units
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
 from symrep.apps.hinf_pid import units as unit
@@ -22,7 +21,7 @@ REL = 1e-12
 @pytest.fixture(scope="module")
 def generated(tmp_path_factory):
     out = tmp_path_factory.mktemp("hinf-gen")
-    write_tree(render_tree(build_units(["hinf_pid"])), out)
+    write_tree(render_tree([unit.build_unit()]), out)
     return out
 
 

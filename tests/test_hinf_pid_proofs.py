@@ -1,11 +1,11 @@
-"""Seed 001 proof obligations: every claim decided exactly, and the checks can refute."""
+"""Hong (2007) proof obligations: every claim decided exactly, and the checks can refute."""
 
 import pytest
 import sympy as sp
 
 from symrep.control.hinf_pid import bound, conditions, symbolic as hs
 from symrep.apps.hinf_pid import obligations as hinf_pid
-from symrep.proofs.catalog import all_obligations
+from symrep.cli.check import all_obligations
 from symrep.proofs.exact import zero_residual
 from symrep.proofs.obligation import PROVED, REFUTED_AS_EXPECTED, discharge
 

@@ -1,5 +1,5 @@
 """Seed-001 closed loop on the SCARA test plant (same interface as the motion simulator), the
-Dask sweep (identical results, failures reported) and ``symrep simulate seed001 --json``."""
+Dask sweep (identical results, failures reported) and ``symrep simulate hinf-pid --json``."""
 
 import json
 
@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 from symrep.cli.main import main
-from symrep.codegen.catalog import build_units
+from symrep.apps.hinf_pid.units import build_unit as build_hinf_pid_unit
+from symrep.kinds import emission_units
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
 from symrep.apps.hinf_pid import tuning
 from symrep.errors import SymrepError
-from symrep.apps.hinf_pid import reproduction as seed001
+from symrep.apps.hinf_pid import reproduction as reproduction
 from symrep.simulation.sweep import SERIAL, run_sweep
 
 # SCARA: light arm, so a short sample time keeps the sampled loop close to the continuous one.
@@ -21,8 +22,8 @@ DT, DURATION = "1e-4", "0.5"
 
 @pytest.fixture(scope="module")
 def generated(tmp_path_factory):
-    out = tmp_path_factory.mktemp("seed001-gen")
-    write_tree(render_tree(build_units(["scara", "hinf_pid"])), out)
+    out = tmp_path_factory.mktemp("hinf-pid-gen")
+    write_tree(render_tree(emission_units("scara") + [build_hinf_pid_unit()]), out)
     return str(out)
 
 
@@ -33,15 +34,15 @@ def _params(generated, **extra):
 
 
 def _task(generated, k, gamma, controller="c", kp=30.0, ki=120.0):
-    settings = seed001.parse_params(_params(generated, controller=controller))
+    settings = reproduction.parse_params(_params(generated, controller=controller))
     return {**{key: settings[key] for key in ("plant", "dt", "substeps", "duration", "controller",
                                               "units", "generated_dir")},
             "table": "test", "k": k, "gamma": gamma, "kp": kp, "ki": ki}
 
 
 def test_generated_controller_in_the_loop_equals_the_python_law(generated):
-    c = seed001.run_case(_task(generated, 2.0, 0.14, "c"))
-    py = seed001.run_case(_task(generated, 2.0, 0.14, "python"))
+    c = reproduction.run_case(_task(generated, 2.0, 0.14, "c"))
+    py = reproduction.run_case(_task(generated, 2.0, 0.14, "python"))
     # the two laws differ by a few ulps per step; over 5000 steps of a stable loop that stays tiny
     assert c["x_norm"] == pytest.approx(py["x_norm"], rel=1e-9)
     assert c["e_inf"] == pytest.approx(py["e_inf"], rel=1e-9)
@@ -49,7 +50,7 @@ def test_generated_controller_in_the_loop_equals_the_python_law(generated):
 
 def test_square_rule_at_small_k_gamma_squared(generated):
     """k = 2, gamma 0.28 -> 0.14 -> 0.07: k gamma^2 <= 0.16, ratios near 4 (not near 2)."""
-    runs = [seed001.run_case(_task(generated, 2.0, g)) for g in (0.28, 0.14, 0.07)]
+    runs = [reproduction.run_case(_task(generated, 2.0, g)) for g in (0.28, 0.14, 0.07)]
     for above, current in zip(runs, runs[1:]):
         for key in ("x_norm", "e_inf"):
             assert 3.3 <= above[key] / current[key] <= 4.5, (key, above[key] / current[key])
@@ -57,7 +58,7 @@ def test_square_rule_at_small_k_gamma_squared(generated):
 
 def test_large_k_follows_the_quasi_static_gain_not_the_linear_rule(generated):
     """k = 80, gamma 0.28 -> 0.14: (41) predicts 2.21, the quasi-static gain 1.41."""
-    above, current = (seed001.run_case(_task(generated, 80.0, g)) for g in (0.28, 0.14))
+    above, current = (reproduction.run_case(_task(generated, 80.0, g)) for g in (0.28, 0.14))
     expected = tuning.quasi_static_ratio(80, 0.28, 0.14)
     for key in ("x_norm", "e_inf"):
         assert above[key] / current[key] == pytest.approx(expected, rel=0.05)
@@ -66,8 +67,8 @@ def test_large_k_follows_the_quasi_static_gain_not_the_linear_rule(generated):
 
 def test_sweep_on_a_local_cluster_is_identical_and_reports_a_failure(generated):
     tasks = [_task(generated, 2.0, 0.28), _task(generated, -1.0, 0.28), _task(generated, 2.0, 0.14)]
-    serial = run_sweep(seed001.run_case, tasks, scheduler=SERIAL)
-    local = run_sweep(seed001.run_case, tasks, scheduler=None, workers=2)
+    serial = run_sweep(reproduction.run_case, tasks, scheduler=SERIAL)
+    local = run_sweep(reproduction.run_case, tasks, scheduler=None, workers=2)
     assert [o.ok for o in local] == [True, False, True]
     assert local[1].task["k"] == -1.0 and "k: every element must be > 0" in local[1].error
     for a, b in zip(serial, local):
@@ -79,27 +80,27 @@ def test_sweep_on_an_existing_scheduler_address(generated):
 
     tasks = [_task(generated, 20.0, 0.28), _task(generated, 20.0, 0.14)]
     with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
-        remote = run_sweep(seed001.run_case, tasks, scheduler=cluster.scheduler_address)
-    serial = run_sweep(seed001.run_case, tasks, scheduler=SERIAL)
+        remote = run_sweep(reproduction.run_case, tasks, scheduler=cluster.scheduler_address)
+    serial = run_sweep(reproduction.run_case, tasks, scheduler=SERIAL)
     assert [o.result for o in remote] == [o.result for o in serial]
 
 
 def test_unreachable_scheduler_is_a_clear_error():
     with pytest.raises(SymrepError, match="--scheduler: cannot reach"):
-        run_sweep(seed001.run_case, [{}], scheduler="tcp://127.0.0.1:9")
+        run_sweep(reproduction.run_case, [{}], scheduler="tcp://127.0.0.1:9")
 
 
 def test_unknown_or_bad_params_name_the_key():
     with pytest.raises(SymrepError, match="dt"):
-        seed001.parse_params({"dt": "0"})
+        reproduction.parse_params({"dt": "0"})
     with pytest.raises(SymrepError, match="table1_gamma"):
-        seed001.parse_params({"table1_gamma": "0.1,-2"})
+        reproduction.parse_params({"table1_gamma": "0.1,-2"})
     with pytest.raises(SymrepError, match="unknown --param"):
-        seed001.parse_params({"gain": "1"})
+        reproduction.parse_params({"gain": "1"})
 
 
 def test_cli_json_document(generated, capsys, tmp_path):
-    code = main(["simulate", "seed001", "--json", "--out", str(tmp_path),
+    code = main(["simulate", "hinf-pid", "--json", "--out", str(tmp_path),
                  *[f"--param={k}={v}" for k, v in _params(
                      generated, table1_k="2", table1_gamma="0.28,0.14", table2_gains="3/1.2,6/2.4",
                      table2_k="2", table2_gamma="0.28").items()]])
@@ -122,13 +123,13 @@ def test_motion_simulator_plant_runs_and_its_routh_margin_explains_the_failures(
     from symrep.runtime.native import GENERATED
     from symrep.apps.hinf_pid.plants import start_inertia
 
-    settings = seed001.parse_params({"duration": "1.0", "scheduler": SERIAL})
+    settings = reproduction.parse_params({"duration": "1.0", "scheduler": SERIAL})
     task = {**{key: settings[key] for key in ("plant", "dt", "substeps", "duration", "controller",
                                               "units", "generated_dir")},
             "table": "test", "k": 80.0, "gamma": 0.07, "kp": 60.0, "ki": 240.0}
-    result = seed001.run_case(task)
+    result = reproduction.run_case(task)
     assert np.isfinite(result["x_norm"]) and result["e_inf"] < 1.0          # degrees
     inertia = start_inertia("motion_simulator", str(GENERATED))
     assert 10.0 < inertia[0] <= inertia[1] < 200.0                           # kg m^2, 750 kg payload
-    assert seed001.routh_margin({"k": 80.0, "gamma": 0.07, "kp": 60.0, "ki": 240.0}, inertia[-1]) > 1
-    assert seed001.routh_margin({"k": 2.0, "gamma": 0.28}, inertia[-1]) < 0.1
+    assert reproduction.routh_margin({"k": 80.0, "gamma": 0.07, "kp": 60.0, "ki": 240.0}, inertia[-1]) > 1
+    assert reproduction.routh_margin({"k": 2.0, "gamma": 0.28}, inertia[-1]) < 0.1

@@ -6,9 +6,9 @@ import pytest
 
 from symrep.errors import ModelError
 from symrep.models import available_models, load_model
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 
-SCARA_TEXT = (DATA_DIR / "scara.toml").read_text()
+SCARA_TEXT = resolve_model_path("scara").read_text()
 
 
 def write_variant(tmp_path, old, new, count=1):

@@ -83,9 +83,9 @@ def test_joint_trajectory_rates_are_the_derivatives_of_the_angles():
 
 def test_another_leg_layout_gets_its_own_correct_ik(tmp_path):
     """The IK is derived, not typed in: a different c_i, a_i, m, n, branch still solves (3)."""
-    from symrep.models.loading import DATA_DIR
+    from symrep.models.loading import resolve_model_path
 
-    text = (DATA_DIR / "motion_simulator.toml").read_text()
+    text = resolve_model_path("motion_simulator").read_text()
     for old, new in (("c = [0.34, -0.502, 0.107]", "c = [0.3, -0.45, 0.15]"),
                      ("a = [-0.34, -0.441, -0.615]", "a = [-0.28, -0.40, -0.58]"),
                      ("crank_length = 0.3", "crank_length = 0.25"), ("rod_length = 0.7", "rod_length = 0.68"),

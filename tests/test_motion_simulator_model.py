@@ -1,12 +1,12 @@
-"""Seed 001 geometry is validated TOML data: defaults, the printed c2, and clear errors."""
+"""Hong (2007) geometry is validated TOML data: defaults, the printed c2, and clear errors."""
 
 import pytest
 
 from symrep.errors import ModelError
 from symrep.models import load_model
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 
-TEXT = (DATA_DIR / "motion_simulator.toml").read_text()
+TEXT = resolve_model_path("motion_simulator").read_text()
 
 
 def variant(tmp_path, old, new):

@@ -1,11 +1,11 @@
-"""Seed 001 obligations are proved exactly; the checks refute what is false."""
+"""Hong (2007) obligations are proved exactly; the checks refute what is false."""
 
 import sympy as sp
 
 from symrep.kinematics.leg_ik import derive_generic_leg_ik
 from symrep.kinematics.loop_closure import leg_vector
 from symrep.mechanics.lagrangian import LagrangianDynamics
-from symrep.proofs.catalog import all_obligations
+from symrep.cli.check import all_obligations
 from symrep.proofs.motion_simulator import _derived, check_skew
 from symrep.proofs.obligation import PROVED, REFUTED_AS_EXPECTED, discharge
 from symrep.proofs.radicals import zero_with_radicals

@@ -1,4 +1,4 @@
-"""Assumption report of seed 002: the example satisfies assumptions 1-4 on its region, the
+"""Assumption report of Seo & Lee: the example satisfies assumptions 1-4 on its region, the
 counter-example's violation is found and named, and the interval enclosures really enclose."""
 
 import json
@@ -17,11 +17,11 @@ from symrep.models import load_model
 @pytest.fixture(scope="module")
 def reports():
     return {name: {c.name: c for c in check_assumptions(load_model(name))}
-            for name in ("seed002_pendulum", "seed002_violating")}
+            for name in ("pendulum", "pendulum_violating")}
 
 
 def test_example_plant_satisfies_every_checkable_assumption(reports):
-    report = reports["seed002_pendulum"]
+    report = reports["pendulum"]
     assert satisfied(list(report.values()))
     assert {c.status for c in report.values()} <= {"verified", "note"}
     assert report["lipschitz_f"].value == pytest.approx(np.sqrt(17) / 2, rel=1e-12)
@@ -33,7 +33,7 @@ def test_example_plant_satisfies_every_checkable_assumption(reports):
 
 
 def test_counter_example_violation_is_reported_with_its_witness(reports):
-    report = reports["seed002_violating"]
+    report = reports["pendulum_violating"]
     assert not satisfied(list(report.values()))
     bad = [c for c in report.values() if c.status == "violated"]
     assert [c.name for c in bad] == ["g_lower"]
@@ -41,7 +41,7 @@ def test_counter_example_violation_is_reported_with_its_witness(reports):
 
 
 def test_cli_exit_status_and_json(capsys):
-    assert main(["assumptions", "seed002_violating", "--json"]) == 1
+    assert main(["assumptions", "pendulum_violating", "--json"]) == 1
     document = json.loads(capsys.readouterr().out)
     assert document["satisfied"] is False
     assert all(c["method"] for c in document["checks"])

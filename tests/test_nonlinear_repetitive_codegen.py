@@ -1,4 +1,4 @@
-"""Generated C for seed 002: strict C99 on host and Cortex-M4F, the controller (7) in the loop
+"""Generated C for Seo & Lee: strict C99 on host and Cortex-M4F, the controller (7) in the loop
 matches the Python controller to 1e-9, bad input leaves the state untouched, and the stateless
 plant functions agree with SymPy and CasADi."""
 
@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 from symrep.codegen.casadi_backend import casadi_function
-from symrep.codegen.catalog import build_units
+from symrep.kinds import emission_units
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
 from symrep.runtime.native import NativeFunction
@@ -17,7 +17,7 @@ from symrep.codegen.units.nonlinear_class import build_unit, plant_functions
 from symrep.control.nonlinear_repetitive.controller import RepetitiveController
 from symrep.runtime.nonlinear_repetitive import GeneratedController
 from symrep.models import load_model
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 from symrep.simulation.nonlinear_class_loop import run_closed_loop
 
 SIL_TOLERANCE = 1e-9   # issue 6: closed loop with the generated controller vs Python
@@ -25,24 +25,24 @@ SIL_TOLERANCE = 1e-9   # issue 6: closed loop with the generated controller vs P
 
 @pytest.fixture(scope="module")
 def generated(tmp_path_factory):
-    out = tmp_path_factory.mktemp("seed002_gen")
-    write_tree(render_tree(build_units(["seed002"])), out)
+    out = tmp_path_factory.mktemp("nonlinear-repetitive-gen")
+    write_tree(render_tree(emission_units("pendulum")), out)
     return out
 
 
 @pytest.fixture(scope="module")
 def model():
-    return load_model("seed002_pendulum")
+    return load_model("pendulum")
 
 
 def test_generated_c_builds_strict_for_host_and_cortex_m4(generated):
     for target in ([], ["cortex-m4"]):
         result = subprocess.run(["make", "-s", "-C", str(generated), *target], capture_output=True, text=True)
         assert result.returncode == 0, result.stderr
-    source = (generated / "c" / "seed002_pendulum_controller.c").read_text()
+    source = (generated / "c" / "pendulum_controller.c").read_text()
     assert "malloc" not in source and "static double" not in source
-    assert "#define SEED002_PENDULUM_CONTROLLER_BUFFER 2000" in (
-        generated / "c" / "seed002_pendulum_controller.h").read_text()
+    assert "#define PENDULUM_CONTROLLER_BUFFER 2000" in (
+        generated / "c" / "pendulum_controller.h").read_text()
 
 
 def test_closed_loop_with_generated_controller_matches_python(generated, model):
@@ -90,10 +90,10 @@ def test_corrupted_head_and_null_state_are_argument_errors(generated, model):
 
 def test_stateless_plant_functions_match_sympy_and_casadi(generated, model):
     specs = {s.name: s for s in plant_functions(model)}
-    forward = NativeFunction("seed002_pendulum_plant_forward", generated)
+    forward = NativeFunction("pendulum_plant_forward", generated)
     rng = np.random.default_rng(0)
     accel = sp.lambdify(list(model.state) + [sp.Symbol("u", real=True)], (sp.Symbol("u") - model.f) / model.g)
-    cas = casadi_function(specs["seed002_pendulum_plant_forward"])
+    cas = casadi_function(specs["pendulum_plant_forward"])
     for _ in range(50):
         x, u = rng.uniform(-2, 2, 2), rng.uniform(-10, 10)
         (out,), status = forward(x, [u])
@@ -105,8 +105,8 @@ def test_stateless_plant_functions_match_sympy_and_casadi(generated, model):
 
 
 def test_forward_map_refuses_g_not_positive(tmp_path):
-    text = (DATA_DIR / "seed002_pendulum.toml").read_text().replace(
-        'g = "1.5 + 0.5*cos(x1)"', 'g = "1 + x1"').replace('name = "seed002_pendulum"', 'name = "sing"')
+    text = resolve_model_path("pendulum").read_text().replace(
+        'g = "1.5 + 0.5*cos(x1)"', 'g = "1 + x1"').replace('name = "pendulum"', 'name = "sing"')
     path = tmp_path / "sing.toml"
     path.write_text(text)
     out = tmp_path / "gen"

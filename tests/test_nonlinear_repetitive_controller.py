@@ -11,7 +11,7 @@ from symrep.models import load_model
 
 @pytest.fixture(scope="module")
 def model():
-    return load_model("seed002_pendulum")
+    return load_model("pendulum")
 
 
 def test_robust_branch_holds_the_memory_and_literal_stores_it(model):

@@ -1,4 +1,4 @@
-"""Seed 002 model files (kind nonlinear_class): loaded exactly, every bad field named with its range."""
+"""Seo & Lee model files (kind nonlinear_class): loaded exactly, every bad field named with its range."""
 
 import pytest
 import sympy as sp
@@ -6,9 +6,9 @@ import sympy as sp
 from symrep.errors import ModelError
 from symrep.models import load_model
 from symrep.models.expression_field import parse_expression
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 
-TEXT = (DATA_DIR / "seed002_pendulum.toml").read_text()
+TEXT = resolve_model_path("pendulum").read_text()
 
 
 def variant(tmp_path, old, new):
@@ -19,7 +19,7 @@ def variant(tmp_path, old, new):
 
 
 def test_shipped_example_loads_with_exact_expressions():
-    model = load_model("seed002_pendulum")
+    model = load_model("pendulum")
     x1, x2 = model.state
     assert model.kind == "nonlinear_class" and model.n == 2
     assert sp.simplify(model.g - (sp.Rational(3, 2) + sp.cos(x1) / 2)) == 0
@@ -73,7 +73,7 @@ def test_derive_prints_the_plant_and_the_controller(capsys):
 
     from symrep.cli.main import main
 
-    assert main(["derive", "seed002_pendulum", "--json"]) == 0
+    assert main(["derive", "pendulum", "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     assert document["kind"] == "nonlinear_class"
     assert document["quantities"]["u_i, |z| >= eps (7)"] == "-350*x1 - 70*x2 + 350*xd0 + 70*xd1"  # -(20 + 0.5*10^2) z

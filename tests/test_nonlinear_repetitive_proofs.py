@@ -1,4 +1,4 @@
-"""Seed 002 proof obligations: each exact check proves or refutes what it should, and the
+"""Seo & Lee proof obligations: each exact check proves or refutes what it should, and the
 certificate machinery rejects wrong certificates (so a passing obligation means something)."""
 
 import json
@@ -7,7 +7,7 @@ import pytest
 import sympy as sp
 
 from symrep.cli.main import main
-from symrep.apps.nonlinear_repetitive import obligations as seed002
+from symrep.apps.nonlinear_repetitive import obligations as theorem
 from symrep.proofs.nonnegativity import certified_nonnegative, manifestly_nonnegative, refuted_at
 from symrep.proofs.obligation import PROVED, REFUTED_AS_EXPECTED, discharge
 from symrep.proofs.nonlinear_class import check_periodic, obligations as model_obligations
@@ -20,7 +20,7 @@ ERRATA = {"eq6_printed_literal", "eq9_uf_printed", "eq9_cross_term_needs_full_er
 
 @pytest.fixture(scope="module")
 def results():
-    return {o.name: discharge(o) for o in seed002.obligations()}
+    return {o.name: discharge(o) for o in theorem.obligations()}
 
 
 def test_every_step_of_the_proof_is_decided_as_expected(results):
@@ -44,23 +44,23 @@ def test_errata_report_their_exact_residual(results):
 
 def test_the_rate_is_capped_by_the_proof():
     # 2 k_a / g_u is the sharpest rate (10) gives; anything faster is not certified.
-    assert seed002.check_eq10(2 * seed002.k_a / seed002.g_u).holds
-    assert not seed002.check_eq10(3 * seed002.k_a / seed002.g_u).holds
+    assert theorem.check_eq10(2 * theorem.k_a / theorem.g_u).holds
+    assert not theorem.check_eq10(3 * theorem.k_a / theorem.g_u).holds
 
 
 def test_hybrid_condition_is_needed():
     mu = sp.Symbol("mu", nonnegative=True)
-    c = 1 / (4 * seed002.k_s)
-    dV1 = -seed002.k_a * seed002.zeta**2 + c
+    c = 1 / (4 * theorem.k_s)
+    dV1 = -theorem.k_a * theorem.zeta**2 + c
     # with eps^2 = 1/(4 k_a k_s) - mu, at |z| = eps the bound (9) allows V1' = k_a mu > 0
-    too_small = (-dV1).subs(seed002.zeta, sp.sqrt(c / seed002.k_a - mu))
-    assert sp.simplify(too_small + seed002.k_a * mu) == 0
-    assert not certified_nonnegative(too_small, seed002.k_a * mu, "wrong sign").holds
+    too_small = (-dV1).subs(theorem.zeta, sp.sqrt(c / theorem.k_a - mu))
+    assert sp.simplify(too_small + theorem.k_a * mu) == 0
+    assert not certified_nonnegative(too_small, theorem.k_a * mu, "wrong sign").holds
 
 
 def test_printed_switching_term_fails_the_cross_term_cancellation_but_corrected_holds():
-    assert seed002.check_uf_identity().holds
-    assert not seed002.check_uf_printed().holds
+    assert theorem.check_uf_identity().holds
+    assert not theorem.check_uf_printed().holds
 
 
 def test_certificates_must_be_identical_and_structurally_nonnegative():
@@ -75,9 +75,9 @@ def test_certificates_must_be_identical_and_structurally_nonnegative():
 
 
 def test_model_obligations_hold_and_periodicity_is_really_checked(tmp_path):
-    for ref in ("seed002_pendulum", "seed002_violating"):
+    for ref in ("pendulum", "pendulum_violating"):
         assert all(discharge(o).status == PROVED for o in model_obligations(ref))
-    text = (load_model("seed002_pendulum").path)
+    text = (load_model("pendulum").path)
     wrong = tmp_path / "wrong_period.toml"
     wrong.write_text(open(text).read().replace("period = 2.0 ", "period = 3.0 ")
                      .replace("rate_hz = 1000.0", "rate_hz = 100.0"))
@@ -85,10 +85,10 @@ def test_model_obligations_hold_and_periodicity_is_really_checked(tmp_path):
     assert not check_periodic(model, model.x_d).holds
 
 
-def test_symrep_check_passes_for_seed002_including_the_violating_model(capsys):
-    assert main(["check", "--model", "seed002_violating", "--name", "*periodic"]) == 0
+def test_symrep_check_passes_for_nonlinear_repetitive_including_the_violating_model(capsys):
+    assert main(["check", "--model", "pendulum_violating", "--name", "*periodic"]) == 0
     capsys.readouterr()
     assert main(["check", "--name", "eq9_*", "--json"]) == 0    # standalone providers: no --model
-    records = [r for r in json.loads(capsys.readouterr().out) if r["model"] == "seed002"]
+    records = [r for r in json.loads(capsys.readouterr().out) if r["model"] == "nonlinear_repetitive"]
     assert {r["name"]: r["status"] for r in records}["eq9_uf_printed"] == REFUTED_AS_EXPECTED
     assert len(records) == 7

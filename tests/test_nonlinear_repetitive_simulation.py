@@ -1,4 +1,4 @@
-"""``symrep simulate seed002``: the figures Theorem 1 predicts, measured on the example plant."""
+"""``symrep simulate nonlinear-repetitive``: the figures Theorem 1 predicts, measured on the example plant."""
 
 import json
 
@@ -12,7 +12,7 @@ from symrep.apps.nonlinear_repetitive.reproduction import simulate
 
 @pytest.fixture(scope="module")
 def result(tmp_path_factory):
-    return simulate(out_dir=tmp_path_factory.mktemp("seed002"), params={})
+    return simulate(out_dir=tmp_path_factory.mktemp("nonlinear-repetitive"), params={})
 
 
 def test_z_enters_Rz_under_the_proved_envelope_and_stays(result):
@@ -54,7 +54,7 @@ def test_plots_are_png_files(result):
 
 
 def test_cli_json_and_parameter_validation(capsys):
-    assert main(["simulate", "seed002", "--json", "--no-plots", "--param", "periods=2"]) == 0
+    assert main(["simulate", "nonlinear-repetitive", "--json", "--no-plots", "--param", "periods=2"]) == 0
     document = json.loads(capsys.readouterr().out)
     assert document["periods"][1]["period"] == 1 and "comparison" in document
     with pytest.raises(SymrepError, match="periods"):

@@ -3,7 +3,7 @@
 import sympy as sp
 
 from symrep.mechanics.lagrangian import LagrangianDynamics
-from symrep.proofs.catalog import all_obligations
+from symrep.cli.check import all_obligations
 from symrep.proofs.exact import equal, positivity_certificate, zero_residual
 from symrep.proofs.obligation import (ERROR, PROVED, REFUTED, REFUTED_AS_EXPECTED, Obligation,
                                       Verdict, discharge)

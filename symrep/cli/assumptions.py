@@ -1,4 +1,4 @@
-"""``symrep assumptions MODEL``: check assumptions 1-4 and the gain conditions of seed 002's
+"""``symrep assumptions MODEL``: check assumptions 1-4 and the gain conditions of Seo & Lee's
 Theorem 1 for a ``nonlinear_class`` model and say how each was checked (exact, interval, sampled).
 
 Exit status: 0 when every checkable assumption is verified, 1 when one is violated or
@@ -16,8 +16,8 @@ _COLOURS = {"verified": "green", "violated": "red", "inconclusive": "yellow", "n
 
 
 def register(subparsers):
-    parser = subparsers.add_parser("assumptions", help="check seed 002's assumptions 1-4 for a model",
-                                   description="Check assumptions 1-4 of seed 002 (Lipschitz f, g; "
+    parser = subparsers.add_parser("assumptions", help="check Seo & Lee's assumptions 1-4 for a model",
+                                   description="Check assumptions 1-4 of Seo & Lee (Lipschitz f, g; "
                                    "bounds on g and g-dot; periodic x_d; bounded u_d) and the gain "
                                    "conditions of (7) over the model's region; each line says how.")
     parser.add_argument("model", help="shipped model name or TOML path (kind nonlinear_class)")

@@ -4,8 +4,9 @@ import fnmatch
 
 from rich.table import Table
 
+from symrep.application import obligations
+from symrep.apps import APPLICATIONS
 from symrep.cli.output import print_json, progress_bar, stdout
-from symrep.proofs.catalog import all_obligations
 from symrep.proofs.obligation import PASSING, discharge
 
 
@@ -20,13 +21,18 @@ def register(subparsers):
     parser.set_defaults(run=run)
 
 
+def all_obligations(models=None):
+    """The obligations ``symrep check`` runs: of ``models`` by kind, or of every application."""
+    return obligations(APPLICATIONS, models)
+
+
 def run(args):
-    obligations = all_obligations(args.model)
+    pending = all_obligations(args.model)
     if args.name:
-        obligations = [o for o in obligations if fnmatch.fnmatch(o.name, args.name)]
+        pending = [o for o in pending if fnmatch.fnmatch(o.name, args.name)]
     results = []
-    with progress_bar("proof obligations", len(obligations)) as advance:
-        for obligation in obligations:
+    with progress_bar("proof obligations", len(pending)) as advance:
+        for obligation in pending:
             results.append(discharge(obligation))
             advance(f"{obligation.model}/{obligation.name}")
     if args.json:

@@ -1,26 +1,30 @@
 """``symrep demo``: the main job end to end, with a summary at the end.
 
-Steps run in order; each returns summary rows ``[(what, result)]``. Later work adds its simulations
-to :data:`STEPS` (module path, function name).
+The foundation steps (prove, emit, build, cross-check) come first, then every application's demo
+steps in registry order (:data:`symrep.apps.APPLICATIONS`); each returns summary rows
+``[(what, result)]``.
 """
 
-import importlib
 import time
 
 from rich.table import Table
 
-from symrep.cli.output import stderr, stdout
+from symrep.apps import APPLICATIONS
+from symrep.cli import demo_steps
+from symrep.cli.output import progress_bar, stderr, stdout
 
-STEPS = [
-    ("prove every obligation", "symrep.cli.demo_steps", "prove"),
-    ("emit CasADi + C into generated/", "symrep.cli.demo_steps", "emit"),
-    ("build the C library (host and Cortex-M4F)", "symrep.cli.demo_steps", "build"),
-    ("cross-check C = CasADi = SymPy = pinocchio", "symrep.cli.demo_steps", "cross_check"),
-    ("seed 002: repetitive control simulation vs classic switching", "symrep.apps.nonlinear_repetitive.reproduction", "demo_rows"),
-    ("seed 001: motion simulator IK/FK round trip, dynamics vs pinocchio", "symrep.cli.kinematics", "demo_rows"),
-    ("seed 001: H-infinity PID gain studies, Tables 1-2", "symrep.apps.hinf_pid.reproduction", "demo_rows"),
-    ("seed 000: fuzzy-tuned repetitive control of the SCARA, four cases", "symrep.apps.fuzzy_repetitive.reproduction", "demo_rows"),
+FOUNDATION = [
+    ("prove every obligation", demo_steps.prove),
+    ("emit CasADi + C into generated/", demo_steps.emit),
+    ("build the C library (host and Cortex-M4F)", demo_steps.build),
+    ("cross-check C = CasADi = SymPy = pinocchio", demo_steps.cross_check),
 ]
+
+
+def steps():
+    """``[(title, run(progress) -> rows)]`` in the order the demo runs them."""
+    return ([(title, lambda progress, run=run: run()) for title, run in FOUNDATION]
+            + [(step.title, step.run) for app in APPLICATIONS for step in app.demo])
 
 
 def register(subparsers):
@@ -31,11 +35,11 @@ def register(subparsers):
 def run(args):
     table = Table("step", "result", "seconds")
     failed = False
-    for title, module, function in STEPS:
+    for title, step in steps():
         stderr.rule(title)
         start = time.perf_counter()
         try:
-            rows = getattr(importlib.import_module(module), function)()
+            rows = step(progress_bar)
         except Exception as exc:  # the demo reports every step, then fails at the end
             rows, failed = [(title, f"[red]FAILED: {type(exc).__name__}: {exc}[/]")], True
         elapsed = time.perf_counter() - start

@@ -3,22 +3,22 @@
 import shutil
 import subprocess
 
+from symrep.application import build_committed_units, committed_units, obligations, renames
+from symrep.apps import APPLICATIONS
 from symrep.cli.output import progress_bar
-from symrep.codegen.catalog import build_units, unit_labels
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.runtime.native import GENERATED, build_library
 from symrep.errors import SymrepError
-from symrep.proofs.catalog import all_obligations
 from symrep.proofs.obligation import PASSING, discharge
+from symrep.runtime.native import GENERATED, build_library
 
 
 def prove():
     """Discharge every obligation; fail if any does not pass."""
-    obligations = all_obligations()
+    pending = obligations(APPLICATIONS)
     results = []
-    with progress_bar("proof obligations", len(obligations)) as advance:
-        for obligation in obligations:
+    with progress_bar("proof obligations", len(pending)) as advance:
+        for obligation in pending:
             results.append(discharge(obligation))
             advance(f"{obligation.model}/{obligation.name}")
     failing = [f"{r.model}/{r.name}: {r.status}" for r in results if r.status not in PASSING]
@@ -31,8 +31,9 @@ def prove():
 
 def emit():
     """Regenerate generated/ (deterministic, atomic)."""
-    with progress_bar("deriving and emitting", len(unit_labels())) as advance:
-        files = render_tree(build_units(), progress=advance)
+    with progress_bar("deriving and emitting", len(committed_units(APPLICATIONS))) as advance:
+        files = render_tree(build_committed_units(APPLICATIONS), progress=advance,
+                            renamed_from=renames(APPLICATIONS))
     write_tree(files, GENERATED)
     functions = sum(1 for name in files if name.startswith("casadi/"))
     return [("generated/", f"{len(files)} files, {functions} CasADi functions")]

@@ -1,18 +1,10 @@
 """``symrep derive MODEL``: derive a model symbolically and print the result."""
 
-import importlib
-
 import sympy as sp
 
 from symrep.cli.output import print_json, stdout
+from symrep.kinds import kind_of
 from symrep.models import load_model
-
-# model kind -> module exposing ``describe(model_ref) -> dict[str, sympy object]``
-DESCRIBERS = {
-    "serial_chain": "symrep.mechanics.serial_chain_dynamics",
-    "nonlinear_class": "symrep.control.nonlinear_repetitive.describe",
-    "motion_simulator": "symrep.mechanics.motion_simulator_describe",
-}
 
 
 def register(subparsers):
@@ -28,8 +20,7 @@ def register(subparsers):
 
 def run(args):
     model = load_model(args.model)
-    module = importlib.import_module(DESCRIBERS[model.kind])
-    quantities, parameters = module.describe(args.model, numeric=args.numeric)
+    quantities, parameters = kind_of(args.model).describe(args.model, numeric=args.numeric)
     if args.json:
         print_json({"model": model.name, "kind": model.kind, "parameters": parameters,
                     "quantities": {k: sp.sstr(v) for k, v in quantities.items()}})

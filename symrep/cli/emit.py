@@ -1,12 +1,19 @@
-"""``symrep emit``: regenerate the CasADi functions, C library and manifest (atomically)."""
+"""``symrep emit``: regenerate the CasADi functions, C library and manifest (atomically).
+
+``symrep emit --all`` writes the committed tree (every application's models and units, in
+registry order); ``symrep emit MODEL [MODEL ...] --out DIR`` the units of any models (shipped
+names or TOML paths, by their kind); ``--unit APP`` adds an application's own units.
+"""
 
 from pathlib import Path
 
+from symrep.application import build_committed_units, committed_units, renames
+from symrep.apps import APPLICATIONS
 from symrep.cli.output import progress_bar, stderr
-from symrep.codegen.catalog import build_units, unit_labels
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import read_tree, write_tree
 from symrep.errors import SymrepError
+from symrep.kinds import emission_units
 
 DEFAULT_OUT = Path(__file__).resolve().parents[2] / "generated"
 
@@ -15,38 +22,47 @@ def register(subparsers):
     parser = subparsers.add_parser("emit", help="generate CasADi functions and C into generated/",
                                    description="Render every emission unit in memory, then write "
                                    "each file atomically. Deterministic: the same bytes every run.")
+    parser.add_argument("models", nargs="*", metavar="MODEL",
+                        help="shipped model name or path to a TOML file; its kind's units are emitted")
     parser.add_argument("--all", action="store_true", help="emit every unit (the committed tree)")
-    parser.add_argument("--unit", action="append", choices=unit_labels(), help="emit only this unit")
-    parser.add_argument("--model", action="append", default=[], metavar="UNIT=MODEL",
-                        help="derive UNIT from another model file, e.g. scara=my_arm.toml")
+    parser.add_argument("--unit", action="append", default=[], choices=_application_units(),
+                        help="also emit this application's own units (controllers, loops)")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default: generated/)")
     parser.add_argument("--check", action="store_true",
                         help="write nothing; exit 1 if the output folder differs from a fresh emit")
     parser.set_defaults(run=run)
 
 
-def _overrides(pairs):
-    result = {}
-    for pair in pairs:
-        label, sep, ref = pair.partition("=")
-        if not sep or label not in unit_labels() or not ref:
-            raise SymrepError(f"--model: must be UNIT=MODEL with UNIT one of {unit_labels()} (got {pair!r})")
-        result[label] = ref
-    return result
+def _application_units():
+    return [app.name for app in APPLICATIONS if app.units is not None]
+
+
+def _selected(args):
+    """``(count, build() -> [EmitUnit], renamed_from)`` for the arguments."""
+    if args.all:
+        if args.models or args.unit:
+            raise SymrepError("emit: --all emits the committed tree; give no MODEL or --unit with it")
+        return (len(committed_units(APPLICATIONS)), lambda: build_committed_units(APPLICATIONS),
+                renames(APPLICATIONS))
+    if not args.models and not args.unit:
+        raise SymrepError("emit: give --all, a MODEL (shipped name or .toml path) or --unit APP")
+    apps = {app.name: app for app in APPLICATIONS}
+
+    def build():
+        units = [u for ref in dict.fromkeys(args.models) for u in emission_units(ref)]
+        for name in args.unit:
+            built = apps[name].units()
+            units.extend(built if isinstance(built, (list, tuple)) else [built])
+        return units
+    return len(args.models) + len(args.unit), build, None
 
 
 def run(args):
-    if not args.all and not args.unit:
-        raise SymrepError("emit: give --all or at least one --unit")
-    partial = bool(args.unit) and not args.all
-    if (partial or args.model) and args.out.resolve() == DEFAULT_OUT and not args.check:
-        raise SymrepError("emit: a partial or overridden emit would replace the committed generated/; "
-                          "pass --out DIR")
-    labels = None if args.all else args.unit
-    count = len(labels) if labels else len(unit_labels())
+    count, build, renamed_from = _selected(args)
+    if not args.all and args.out.resolve() == DEFAULT_OUT and not args.check:
+        raise SymrepError("emit: a partial emit would replace the committed generated/; pass --out DIR")
     with progress_bar("deriving and emitting", count) as advance:
-        units = build_units(labels, _overrides(args.model))
-        files = render_tree(units, progress=advance)
+        files = render_tree(build(), progress=advance, renamed_from=renamed_from)
     if args.check:
         existing = read_tree(args.out)
         expected = {k: (v.encode() if isinstance(v, str) else v) for k, v in files.items()}

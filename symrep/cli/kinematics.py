@@ -1,4 +1,4 @@
-"""``symrep ik``, ``symrep fk``, ``symrep workspace``: kinematics of the motion simulator (seed 001)."""
+"""``symrep ik``, ``symrep fk``, ``symrep workspace``: kinematics of the motion simulator (Hong (2007))."""
 
 import math
 from pathlib import Path
@@ -13,7 +13,7 @@ OUT = Path(__file__).resolve().parents[2] / "out" / "motion_simulator"
 
 def register(subparsers):
     ik = subparsers.add_parser("ik", help="motion simulator: joint angles of both legs for a pose",
-                               description="Inverse kinematics (6), (8), (11) of the seed 001 motion "
+                               description="Inverse kinematics (6), (8), (11) of the Hong (2007) motion "
                                "simulator. Exits 2 with the per-leg reason when the pose is unreachable.")
     ik.add_argument("--roll", type=float, required=True, help="roll psi about x (rad, or deg with --degrees)")
     ik.add_argument("--pitch", type=float, required=True, help="pitch phi about y")
@@ -135,33 +135,3 @@ def run_workspace(args):
         for path in written:
             stdout.print(f"  wrote {path}")
     return 0
-
-
-def demo_rows():
-    """``symrep demo`` step: IK/FK round trip, C forward dynamics vs pinocchio's closed loop."""
-    import numpy as np
-
-    from symrep.runtime.native import NativeFunction
-    from symrep.runtime.motion_simulator_fk import forward_kinematics
-    from symrep.kinematics.motion_simulator_ik import inverse_kinematics
-    from symrep.runtime.motion_simulator_plant import MotionSimulatorPlant
-    from symrep.oracles.pinocchio_motion_simulator import PinocchioMotionSimulator
-
-    model = _model(DEFAULT_CONFIG)
-    rng = np.random.default_rng(0)
-    plant, oracle = MotionSimulatorPlant(), PinocchioMotionSimulator(model)
-    fd = NativeFunction("motion_simulator_forward_dynamics")
-    round_trip, versus_pinocchio = 0.0, 0.0
-    for _ in range(20):
-        pose = rng.uniform(*model.roll_range, 2)
-        q = inverse_kinematics(model, *pose).theta1
-        round_trip = max(round_trip, float(np.max(np.abs(forward_kinematics(model, q) - pose))))
-        v, tau = rng.uniform(-1.5, 1.5, 2), rng.uniform(-800, 800, 2)
-        (a,), status = fd(q, v, tau)
-        if status != "SYMREP_OK":
-            raise SymrepError(f"motion_simulator_forward_dynamics: {status}")
-        rate = np.array(plant.functions["jacobians"](pose, q)[0]) @ v
-        a_pin = oracle.motor_accelerations(pose, q, rate, v, tau - plant.friction(v))
-        versus_pinocchio = max(versus_pinocchio, float(np.max(np.abs(a.ravel() - a_pin)) / np.max(np.abs(a_pin))))
-    return [("seed 001 motion simulator: max |FK(IK(pose)) - pose| (20 poses)", f"{round_trip:.2e} rad"),
-            ("seed 001: C forward dynamics vs pinocchio constraintDynamics (max rel.)", f"{versus_pinocchio:.2e}")]

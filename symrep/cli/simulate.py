@@ -1,7 +1,8 @@
 """``symrep simulate TARGET``: run one paper's closed-loop reproduction and report it.
 
-Targets are listed in :data:`SIMULATIONS` as ``"name": "module:function"``; adding a target is one
-line. The function is called as ``function(out_dir=Path | None, params={str: str})`` and returns a
+Targets are the applications (:data:`symrep.apps.APPLICATIONS`) with a ``simulate``; former names
+(``seed000`` ...) are accepted as hidden aliases. It is called as
+``simulate(out_dir=Path | None, params={str: str}, progress=progress_bar)`` and returns a
 JSON-serialisable ``dict`` (printed as is with ``--json``). Two optional keys are rendered for
 people: ``"tables"``, a list of ``{"title": str, "columns": [str], "rows": [[...]]}``, and
 ``"plots"``, a list of PNG paths written under ``out_dir``. ``params`` holds the ``--param KEY=VALUE``
@@ -9,47 +10,54 @@ pairs verbatim; the target validates them and raises :class:`symrep.errors.Symre
 key and its valid range (and refuses keys it does not know).
 """
 
-import importlib
+import argparse
 from pathlib import Path
 
 from rich.table import Table
 
-from symrep.cli.output import print_json, stderr, stdout
+from symrep.application import find
+from symrep.apps import APPLICATIONS
+from symrep.cli.output import print_json, progress_bar, stderr, stdout
 from symrep.errors import SymrepError
-
-# target -> "module:function" (see the module docstring for the contract)
-SIMULATIONS = {
-    "seed000": "symrep.apps.fuzzy_repetitive.reproduction:simulate",
-    "seed002": "symrep.apps.nonlinear_repetitive.reproduction:simulate",
-    "seed001": "symrep.apps.hinf_pid.reproduction:simulate",
-}
 
 DEFAULT_OUT = Path("out")
 
 
+def targets():
+    """``{CLI name: Application}`` of the applications with a reproduction."""
+    return {app.cli_name: app for app in APPLICATIONS if app.simulate is not None}
+
+
+def _target(text):
+    """argparse type: a target or a former alias, as the application's CLI name."""
+    try:
+        app = find([a for a in APPLICATIONS if a.simulate is not None], text)
+    except SymrepError as exc:
+        raise argparse.ArgumentTypeError(f"target {exc}") from None
+    return app.cli_name
+
+
 def register(subparsers):
     parser = subparsers.add_parser("simulate", help="run a paper's closed-loop reproduction",
-                                   description="Simulate one seed paper's closed loop and report the "
+                                   description="Simulate one paper's closed loop and report the "
                                    "figures next to the paper's; plots go to --out.")
-    parser.add_argument("target", choices=sorted(SIMULATIONS), help="which reproduction")
+    parser.add_argument("target", type=_target, metavar="{" + ",".join(sorted(targets())) + "}",
+                        help="which reproduction")
     parser.add_argument("--json", action="store_true", help="print the result document as JSON")
     parser.add_argument("--out", type=Path, default=None,
                         help="folder for plots (default: out/TARGET/)")
     parser.add_argument("--no-plots", action="store_true", help="write no plots")
     parser.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
-                        help="target-specific setting, repeatable (see docs/<target>.md)")
+                        help="target-specific setting, repeatable (see docs/apps/<target>.md)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="Dask scheduler of an existing cluster (tcp://HOST:PORT) for targets that "
-                        "run sweeps (seed001); default: a local cluster. Same as --param scheduler=ADDRESS")
+                        "run sweeps (hinf-pid); default: a local cluster. Same as --param scheduler=ADDRESS")
     parser.set_defaults(run=run)
 
 
 def resolve(target):
-    """The callable registered for ``target``."""
-    if target not in SIMULATIONS:
-        raise SymrepError(f"simulate: target must be one of {sorted(SIMULATIONS)} (got {target!r})")
-    module, _, function = SIMULATIONS[target].partition(":")
-    return getattr(importlib.import_module(module), function)
+    """The ``simulate`` callable of ``target`` (CLI name or former alias)."""
+    return targets()[_target(target)].simulate
 
 
 def parse_params(pairs):
@@ -81,7 +89,7 @@ def run(args):
         if "scheduler" in params:
             raise SymrepError("simulate: give the scheduler once (--scheduler or --param scheduler=...)")
         params["scheduler"] = args.scheduler
-    document = simulate(out_dir=out_dir, params=params)
+    document = simulate(out_dir=out_dir, params=params, progress=progress_bar)
     if args.json:
         print_json(document)
     else:

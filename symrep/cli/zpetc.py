@@ -65,7 +65,7 @@ def run(args):
         print_json(document)
         return 0
     plant, ff = document["plant"], document["feedforward"]
-    table = Table("quantity", "value", title="seed 000 feedforward design")
+    table = Table("quantity", "value", title="Kim, Kim & Ahn feedforward design")
     table.add_row("G_s(z^-1)", f"z^-{plant['delay']} ({_poly_text(plant['num'])}) / "
                   f"({_poly_text(plant['den'])})")
     table.add_row("G_f(z^-1)", f"({_poly_text(ff['num'])}) / ({_poly_text(ff['den'])})  [{ff['method']}]")

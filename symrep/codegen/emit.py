@@ -34,8 +34,9 @@ def render_unit(unit):
     return files, lowered
 
 
-def render_tree(units, progress=None):
-    """Every file of the generated tree for ``units`` (in memory; nothing is written here)."""
+def render_tree(units, progress=None, renamed_from=None):
+    """Every file of the generated tree for ``units`` (in memory; nothing is written here);
+    ``renamed_from`` (new name -> former name) is recorded in the manifest when given."""
     files = {
         "c/symrep_common.h": render("c/symrep_common.h.jinja", statuses=STATUSES,
                                     **banner_context("symrep_common.h", "symrep/codegen/status.py")),
@@ -51,5 +52,5 @@ def render_tree(units, progress=None):
         units_lowered.append((unit, lowered))
         if progress is not None:
             progress(unit.name)
-    files["manifest.json"] = manifest_text(units_lowered)
+    files["manifest.json"] = manifest_text(units_lowered, renamed_from)
     return files

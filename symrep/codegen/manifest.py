@@ -27,8 +27,9 @@ def function_entry(unit, lowered):
     }
 
 
-def manifest_text(units_lowered):
-    """The manifest as deterministic JSON text, from ``[(unit, [LoweredFunction])]``."""
+def manifest_text(units_lowered, renamed_from=None):
+    """The manifest as deterministic JSON text, from ``[(unit, [LoweredFunction])]``; with
+    ``renamed_from`` (new name -> former name) under the key of that name."""
     document = {
         "generator": {"symrep": __version__, "sympy": sympy.__version__, "casadi": casadi.__version__},
         "status_codes": {s.name: {"value": s.value, "meaning": s.meaning} for s in STATUSES},
@@ -39,4 +40,6 @@ def manifest_text(units_lowered):
                               "source": f"c/{unit.name}.c", **unit.extra_manifest}
                   for unit, _ in units_lowered},
     }
+    if renamed_from:
+        document["renamed_from"] = dict(renamed_from)
     return json.dumps(document, indent=2, sort_keys=True) + "\n"

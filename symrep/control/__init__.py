@@ -1,1 +1,4 @@
-"""Discrete-time design and controllers of seed 000: ZOH, feedforward (perfect tracking / ZPETC), repetitive control, fuzzy gain tuning, computed torque."""
+"""Generic control design: ZOH discretisation, feedforward (perfect tracking / ZPETC), repetitive
+control and its admissible gain, fuzzy gain tuning, computed torque, the H-infinity PID law and
+its conditions (:mod:`.hinf_pid`) and the nonlinear repetitive law (:mod:`.nonlinear_repetitive`);
+the papers' equations cited, their numbers in :mod:`symrep.apps`."""

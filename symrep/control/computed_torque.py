@@ -1,7 +1,7 @@
 """Computed-torque inner loop (11), (12), (15) with the repetitive input, and the reference (21).
 
 ``tau = mu_hat (theta_d'' + Kp (theta_d - theta) + Kd (theta_d' - theta') + u_r) + V_hat + F_hat``;
-seed 000 simulates it with ``mu_hat`` = 1.1 M(theta(0)) (10 % error) and ``V_hat = F_hat = 0``,
+Kim, Kim & Ahn simulates it with ``mu_hat`` = 1.1 M(theta(0)) (10 % error) and ``V_hat = F_hat = 0``,
 which leaves the error dynamics (16) ``e'' + Kd e' + Kp e = d - u_r`` with d from (17).
 """
 

@@ -89,7 +89,7 @@ def transfer_function_from_z_inverse(num, den, delay, dt):
 
 
 def discrete_plant(num, den, dt, delay=None):
-    """A plant given directly in z^-1, e.g. (24) of seed 000.
+    """A plant given directly in z^-1, e.g. (24) of Kim, Kim & Ahn.
 
     Parameters
     ----------

@@ -1,2 +1,2 @@
-"""Kinematics of the seed 001 motion simulator: loop closure, derived IK, Newton FK, Jacobians,
-workspace and reference trajectories."""
+"""Kinematics of the parallel-mechanism kind (Hong's 2-DOF layout today): loop closure, derived IK,
+Jacobians, workspace and reference trajectories (the Newton FK is :mod:`symrep.runtime.motion_simulator_fk`)."""

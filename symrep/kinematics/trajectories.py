@@ -1,4 +1,4 @@
-"""Reference trajectories of seed 001: quintic roll/pitch profiles (Fig. 4) and the joint
+"""Reference trajectories of Hong (2007): quintic roll/pitch profiles (Fig. 4) and the joint
 trajectories through the IK (Fig. 5).
 
 A quintic segment from ``start`` to ``end`` over ``duration`` has zero velocity and acceleration at

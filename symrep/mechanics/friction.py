@@ -1,4 +1,4 @@
-"""Joint friction torque: Coulomb plus viscous, ``tau_f = F_c sign(v) + F_v v`` (seed 000's F)."""
+"""Joint friction torque: Coulomb plus viscous, ``tau_f = F_c sign(v) + F_v v`` (Kim, Kim & Ahn's F)."""
 
 import sympy as sp
 

@@ -1,4 +1,4 @@
-"""The 2-DOF parallel motion simulator of seed 001, parsed and validated from TOML.
+"""The 2-DOF parallel motion simulator of Hong (2007), parsed and validated from TOML.
 
 A moving frame (link 5) sits on a universal joint at O over the fixed frame and is driven by two
 revolute-spherical-spherical legs. Leg ``i`` has its motor (revolute joint, axis parallel to y) at

@@ -1,10 +1,10 @@
-"""The plant class of seed 002, ``g(x) x^(n) + f(x) = u`` (1), with its reference and the constants
+"""The plant class of Seo & Lee, ``g(x) x^(n) + f(x) = u`` (1), with its reference and the constants
 of Theorem 1, parsed and validated from TOML.
 
 State ``x = (x1, ..., xn) = (x, x', ..., x^(n-1))``; ``g`` and ``f`` are SymPy-parsable strings in
 ``x1..xn``, the reference ``x_d`` a string in ``t``. ``kbar = [k_{n-2}, ..., k_0]`` (5). The
 constants are those of assumptions 1-4 and of the controller (7); their meaning is documented in
-``docs/seed002.md``. The model states a ``region`` (a box in state space) over which the assumptions
+``docs/apps/nonlinear_repetitive.md``. The model states a ``region`` (a box in state space) over which the assumptions
 are checked (:mod:`symrep.proofs.nonlinear_class_assumptions`).
 """
 
@@ -36,7 +36,7 @@ MAX_BUFFER = 100_000   # one-period delay buffer length limit (doubles) for the 
 
 @dataclass(frozen=True)
 class NonlinearClassModel:
-    """A plant ``g(x) x^(n) + f(x) = u`` (seed 002 (1)) with reference, gains and constants.
+    """A plant ``g(x) x^(n) + f(x) = u`` (Seo & Lee (1)) with reference, gains and constants.
 
     Attributes
     ----------

@@ -1,1 +1,2 @@
-"""Proof obligations: named, exact symbolic verifications of the papers' claims."""
+"""Proof obligations: the machinery (:mod:`.obligation`), exact decision procedures and the
+obligations of each generic model kind; the papers' own claims are in :mod:`symrep.apps`."""

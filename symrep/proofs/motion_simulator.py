@@ -1,4 +1,4 @@
-"""Obligations of the seed 001 motion simulator: rotation (1), loop closure (4), the IK (6)-(11)
+"""Obligations of the Hong (2007) motion simulator: rotation (1), loop closure (4), the IK (6)-(11)
 derived from it, the reduced dynamics (21) and the geometry (20)."""
 
 from functools import lru_cache
@@ -188,16 +188,16 @@ def obligations(model_ref):
                    lambda: zero_residual(_derived(model_ref).structured.M - _derived(model_ref).structured.M.T)),
     ]
     result.append(Obligation(
-        "theta3_text_definition", "seed001",
+        "theta3_text_definition", "motion_simulator",
         "Fig. 3 text: theta_3i is the angle between y_i and the projection of B_iC_i on the y_i z_i plane, "
         "consistent with the y row n cos theta_3 of (4)", check_theta3_as_projection_angle, erratum=True))
     c1, a1, a2 = model.legs[0].c, model.legs[0].a, model.legs[1].a
     result += [
-        Obligation("printed_c2_symmetric_legs", "seed001",
+        Obligation("printed_c2_symmetric_legs", "motion_simulator",
                    "(20) as printed: leg 2 spans |A_2C_2| = |A_1C_1| at the neutral pose like leg 1 "
                    "(a2 mirrors a1; the legs are identical)",
                    lambda: _equal_spans(PRINTED_C2, a2, c1, a1), erratum=True),
-        Obligation("mirrored_c2_symmetric_legs", "seed001",
+        Obligation("mirrored_c2_symmetric_legs", "motion_simulator",
                    "with c2 = [-0.34, -0.502, 0.107] (mirror of c1) |A_2C_2| = |A_1C_1| at the neutral pose",
                    lambda: _equal_spans((-c1[0], c1[1], c1[2]), a2, c1, a1)),
     ]

@@ -1,4 +1,4 @@
-"""Proof obligations of one seed-002 model file (kind ``nonlinear_class``): the error equation (6)
+"""Proof obligations of one Seo & Lee model file (kind ``nonlinear_class``): the error equation (6)
 for the model's own f and g, periodicity of x_d and u_d (assumptions 3, 4), and that the
 controller symrep emits for it is the form of (7) that :mod:`symrep.apps.nonlinear_repetitive.obligations` proves.
 
@@ -11,7 +11,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from symrep.control.nonlinear_repetitive.law import control_law, error_coordinates, exact
+from symrep.control.nonlinear_repetitive.law import (control_law, error_coordinates, exact, on_trajectory,
+                                                     reference_input)
 from symrep.models import load_model
 from symrep.proofs.exact import equal, zero_residual
 from symrep.proofs.obligation import Obligation, Verdict
@@ -22,17 +23,6 @@ def _model(model_ref):
     return load_model(model_ref)
 
 
-def _on_trajectory(model, expr, signal):
-    """``expr`` (in x1..xn) along ``signal(t)``: xi -> d^(i-1) signal / dt^(i-1)."""
-    return expr.xreplace({s: sp.diff(signal, model.t, i) for i, s in enumerate(model.state)})
-
-
-def reference_input(model):
-    """``u_d = g(x_d) x_d^(n) + f(x_d)`` (4) as an expression in t."""
-    n, x_d = model.n, model.x_d
-    return _on_trajectory(model, model.g, x_d) * sp.diff(x_d, model.t, n) + _on_trajectory(model, model.f, x_d)
-
-
 def check_model_error_equation(model):
     """(6) for this model's f, g with generic x(t), x_d(t)."""
     t, n = model.t, model.n
@@ -40,8 +30,8 @@ def check_model_error_equation(model):
     X, Xd = [sp.diff(x, t, k) for k in range(n)], [sp.diff(xd, t, k) for k in range(n)]
     kbar = [exact(k) for k in model.kbar]
     coords = error_coordinates(X, Xd, kbar)
-    g, gd = _on_trajectory(model, model.g, x), _on_trajectory(model, model.g, xd)
-    f, fd = _on_trajectory(model, model.f, x), _on_trajectory(model, model.f, xd)
+    g, gd = on_trajectory(model, model.g, x), on_trajectory(model, model.g, xd)
+    f, fd = on_trajectory(model, model.f, x), on_trajectory(model, model.f, xd)
     u, u_d = g * sp.diff(x, t, n) + f, gd * sp.diff(xd, t, n) + fd
     cross = g * (sp.Matrix(kbar).T * coords.ebar.diff(t))[0, 0]
     return equal(g * sp.diff(coords.z, t), cross - (g - gd) * sp.diff(xd, t, n) - (f - fd) + u - u_d,

@@ -1,4 +1,4 @@
-"""Assumptions 1-4 and the gain conditions of seed 002's Theorem 1, checked for one model.
+"""Assumptions 1-4 and the gain conditions of Seo & Lee's Theorem 1, checked for one model.
 
 Each check says *how* it was decided:
 
@@ -26,7 +26,7 @@ from symrep.algebra.interval import (UnsupportedExpression, bounds_over_box,
                                                           sampled_extremes)
 from symrep.control.nonlinear_repetitive.law import exact
 from symrep.proofs.exact import zero_residual
-from symrep.proofs.nonlinear_class import reference_input
+from symrep.control.nonlinear_repetitive.law import reference_input
 
 SPLITS = {1: 4000, 2: 64, 3: 16}     # interval sub-boxes per axis, by dimension
 SAMPLES = {1: 20001, 2: 401, 3: 61}  # witness grid points per axis, by dimension

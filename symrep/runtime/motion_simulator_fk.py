@@ -7,8 +7,8 @@ from functools import lru_cache
 import numpy as np
 
 from symrep.codegen.casadi_backend import casadi_function
-from symrep.codegen.units.motion_simulator import (RESIDUAL_TOLERANCE, _fk_casadi, kinematics_functions,
-                                                   prefix_of)
+from symrep.codegen.units.motion_simulator import (RESIDUAL_TOLERANCE, forward_kinematics_casadi,
+                                                   kinematics_functions, prefix_of)
 from symrep.errors import DomainError
 
 
@@ -21,7 +21,7 @@ def loop_closure_function(model):
 @lru_cache(maxsize=None)
 def forward_kinematics_function(model):
     """``casadi.Function`` (theta, guess) -> pose (rootfinder, Newton)."""
-    return _fk_casadi(loop_closure_function(model), f"{prefix_of(model)}_forward_kinematics")
+    return forward_kinematics_casadi(loop_closure_function(model), f"{prefix_of(model)}_forward_kinematics")
 
 
 def forward_kinematics(model, theta, guess=(0.0, 0.0)):

@@ -40,15 +40,17 @@ class MotionSimulatorPlant:
             self.functions = {n: ca.Function.load(str(folder / f"{prefix}_{n}.casadi")) for n in _NAMES}
         elif source == "derive":
             from symrep.codegen.casadi_backend import casadi_function
-            from symrep.codegen.units.motion_simulator import (_fd_casadi, _fk_casadi,
+            from symrep.codegen.units.motion_simulator import (forward_dynamics_casadi, forward_kinematics_casadi,
                                                                motion_simulator_functions, prefix_of)
             if model is None:
                 raise SymrepError("MotionSimulatorPlant: source='derive' needs a model")
             prefix = prefix_of(model)
             built = {k[len(prefix) + 1:]: casadi_function(s) for k, s in motion_simulator_functions(model).items()}
-            built["forward_kinematics"] = _fk_casadi(built["loop_closure"], f"{prefix}_forward_kinematics")
-            built["forward_dynamics"] = _fd_casadi(built["forward_kinematics"], built["forward_dynamics_at_pose"],
-                                                   f"{prefix}_forward_dynamics")
+            built["forward_kinematics"] = forward_kinematics_casadi(built["loop_closure"],
+                                                                    f"{prefix}_forward_kinematics")
+            built["forward_dynamics"] = forward_dynamics_casadi(built["forward_kinematics"],
+                                                                built["forward_dynamics_at_pose"],
+                                                                f"{prefix}_forward_dynamics")
             self.functions = built
         else:
             raise SymrepError(f"MotionSimulatorPlant: source must be 'generated' or 'derive' (got {source!r})")

@@ -1,4 +1,4 @@
-"""The generated C controller (7) of a seed-002 model, called from Python through ctypes, with the
+"""The generated C controller (7) of a Seo & Lee model, called from Python through ctypes, with the
 same ``step(x, xd) -> (u, info)`` interface as
 :class:`~symrep.control.nonlinear_repetitive.controller.RepetitiveController` (software in the
 loop). The caller-owned state struct is allocated here, as a C caller would.
@@ -28,7 +28,7 @@ class GeneratedController:
     Parameters
     ----------
     model_name : str
-        Model whose unit was emitted (e.g. ``seed002_pendulum``).
+        Model whose unit was emitted (e.g. ``pendulum``).
     generated_dir : path, optional
         Generated tree (default ``generated/``); built with its Makefile when needed.
     """

@@ -1,4 +1,4 @@
-"""Closed loop of a seed-002 plant under a sampled controller (Python or generated C).
+"""Closed loop of a Seo & Lee plant under a sampled controller (Python or generated C).
 
 The controller is sampled at the model's rate (zero-order hold); between samples the plant (1) is
 integrated by RK4 with ``substeps`` steps. Any object with ``step(x, xd) -> (u, info)`` works as
@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symrep.control.nonlinear_repetitive.plant import Plant
+from symrep.simulation.nonlinear_class_plant import Plant
 
 SUBSTEPS = 4   # RK4 steps per control sample (dt/4 = 0.25 ms at 1 kHz)
 

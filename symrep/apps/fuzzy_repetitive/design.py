@@ -1,4 +1,4 @@
-"""The numbers of seed 000's design (22)-(27), in one place.
+"""The numbers of Kim, Kim & Ahn's design (22)-(27), in one place.
 
 ``paper_plant()`` is the exact ZOH (24) of the error dynamics (19), (23) with the gains (22); the
 feedforwards are (26) (perfect tracking from that plant) and (27) (printed, 10 % coefficient

@@ -1,5 +1,5 @@
-"""ctypes view of the generated seed 000 controller and simulation loop (``c/seed000_rc.h``,
-``c/seed000_sim.h``). The structures mirror the headers; their sizes are checked against the
+"""ctypes view of the generated Kim, Kim & Ahn controller and simulation loop (``c/fuzzy_repetitive_controller.h``,
+``c/fuzzy_repetitive_simulation.h``). The structures mirror the headers; their sizes are checked against the
 library's own ``sizeof`` on load."""
 
 import ctypes
@@ -18,7 +18,7 @@ CONTROLLER = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_int, ctype
 @lru_cache(maxsize=None)
 def structures(generated_dir=GENERATED):
     """``(Config, State, Context, SimConfig)`` ctypes structures for the tree's limits."""
-    limits = manifest(generated_dir)["units"]["seed000"]["controller"]
+    limits = manifest(generated_dir)["units"]["fuzzy_repetitive"]["controller"]
     gf, nq, period = limits["max_gf"], limits["max_nq"], limits["max_period"]
     ring = period + nq + 1
     d, i = ctypes.c_double, ctypes.c_int
@@ -46,8 +46,8 @@ def structures(generated_dir=GENERATED):
                     ("q0", d * 2), ("v0", d * 2)]
 
     lib = library(generated_dir)
-    for struct, fn in ((Config, lib.seed000_rc_config_size), (State, lib.seed000_rc_state_size),
-                       (Context, lib.seed000_sim_rc_context_size)):
+    for struct, fn in ((Config, lib.fuzzy_repetitive_config_size), (State, lib.fuzzy_repetitive_state_size),
+                       (Context, lib.fuzzy_repetitive_simulation_rc_context_size)):
         fn.restype = ctypes.c_long
         if ctypes.sizeof(struct) != fn():
             raise SymrepError(f"{struct.__name__}: ctypes layout ({ctypes.sizeof(struct)} bytes) "
@@ -57,27 +57,27 @@ def structures(generated_dir=GENERATED):
 
 @lru_cache(maxsize=None)
 def library(generated_dir=GENERATED):
-    """The built ``libsymrep.so`` with the seed 000 prototypes declared."""
+    """The built ``libsymrep.so`` with the Kim, Kim & Ahn prototypes declared."""
     lib = load_library(generated_dir)
-    lib.seed000_rc_init.restype = ctypes.c_int
-    lib.seed000_rc_init.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-    lib.seed000_rc_reset.restype = ctypes.c_int
-    lib.seed000_rc_reset.argtypes = [ctypes.c_void_p]
-    lib.seed000_rc_step.restype = ctypes.c_int
-    lib.seed000_rc_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.POINTER(ctypes.c_double)]
-    lib.seed000_rc_gain.restype = ctypes.c_double
-    lib.seed000_rc_gain.argtypes = [ctypes.c_void_p]
-    lib.seed000_sim_run.restype = ctypes.c_int
-    lib.seed000_sim_run.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
+    lib.fuzzy_repetitive_init.restype = ctypes.c_int
+    lib.fuzzy_repetitive_init.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+    lib.fuzzy_repetitive_reset.restype = ctypes.c_int
+    lib.fuzzy_repetitive_reset.argtypes = [ctypes.c_void_p]
+    lib.fuzzy_repetitive_step.restype = ctypes.c_int
+    lib.fuzzy_repetitive_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.POINTER(ctypes.c_double)]
+    lib.fuzzy_repetitive_gain.restype = ctypes.c_double
+    lib.fuzzy_repetitive_gain.argtypes = [ctypes.c_void_p]
+    lib.fuzzy_repetitive_simulation_run.restype = ctypes.c_int
+    lib.fuzzy_repetitive_simulation_run.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
                                     ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double),
                                     ctypes.POINTER(ctypes.c_double)]
     return lib
 
 
 def builtin_config(name, generated_dir=GENERATED):
-    """The const configuration ``seed000_rc_<name>`` compiled into the library."""
+    """The const configuration ``fuzzy_repetitive_<name>`` compiled into the library."""
     Config = structures(generated_dir)[0]
-    return Config.in_dll(library(generated_dir), f"seed000_rc_{name}")
+    return Config.in_dll(library(generated_dir), f"fuzzy_repetitive_{name}")
 
 
 class NativeController:
@@ -87,26 +87,26 @@ class NativeController:
         self._lib = library(generated_dir)
         self.state = structures(generated_dir)[1]()
         self._out = ctypes.c_double(np.nan)
-        check(self._lib.seed000_rc_init(ctypes.byref(self.state), ctypes.byref(config)), "init")
+        check(self._lib.fuzzy_repetitive_init(ctypes.byref(self.state), ctypes.byref(config)), "init")
 
     def step(self, e):
         """``(u_r, status name)``; the state is unchanged unless the status is SYMREP_OK."""
-        status = self._lib.seed000_rc_step(ctypes.byref(self.state), float(e), ctypes.byref(self._out))
+        status = self._lib.fuzzy_repetitive_step(ctypes.byref(self.state), float(e), ctypes.byref(self._out))
         return self._out.value, status_name(status)
 
     def reset(self):
         """Back to k = 0."""
-        check(self._lib.seed000_rc_reset(ctypes.byref(self.state)), "reset")
+        check(self._lib.fuzzy_repetitive_reset(ctypes.byref(self.state)), "reset")
 
     @property
     def gain(self):
         """k_r in use."""
-        return self._lib.seed000_rc_gain(ctypes.byref(self.state))
+        return self._lib.fuzzy_repetitive_gain(ctypes.byref(self.state))
 
 
 def check(status, what):
     """Raise unless ``status`` is SYMREP_OK."""
-    raise_for_status(status, f"seed000 {what}")
+    raise_for_status(status, f"fuzzy repetitive controller {what}")
 
 
 def pointer(array):

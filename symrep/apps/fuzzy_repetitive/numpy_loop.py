@@ -1,4 +1,4 @@
-"""The seed 000 closed loop as a plain NumPy/Python loop: the speed baseline of the generated C
+"""The Kim, Kim & Ahn closed loop as a plain NumPy/Python loop: the speed baseline of the generated C
 loop (same RK4, same computed torque, same pure-Python controller; M, C and friction lambdified
 from the same SymPy derivation the C was generated from)."""
 

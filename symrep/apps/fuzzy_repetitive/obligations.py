@@ -1,4 +1,4 @@
-"""Proof obligations of seed 000: the feedforward identities (8), (9), Theorem 2's gain bound and
+"""Proof obligations of Kim, Kim & Ahn: the feedforward identities (8), (9), Theorem 2's gain bound and
 the printed coefficients of (27). Every check is an exact rational or polynomial identity.
 """
 
@@ -12,7 +12,7 @@ from symrep.apps.fuzzy_repetitive.design import paper_plant, perturbed_feedforwa
 from symrep.proofs.exact import equal, zero_residual
 from symrep.proofs.obligation import Obligation, Verdict
 
-PAPER = "seed000"
+PAPER = "fuzzy_repetitive"
 
 
 @lru_cache(maxsize=None)
@@ -93,7 +93,7 @@ def _printed_27_leading(which):
 
 
 def obligations():
-    """The seed 000 obligations (standalone: no model file)."""
+    """The Kim, Kim & Ahn obligations (standalone: no model file)."""
     result = [
         Obligation("perfect_tracking_identity", PAPER,
                    "(8): G_f = A/B gives G_f G_s z^d = 1 exactly for the ZOH plant (23)-(24)",

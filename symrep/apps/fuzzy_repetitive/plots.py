@@ -1,4 +1,4 @@
-"""PNG plots of the seed 000 reproduction, like the paper's Figs. 8-11 (Agg backend)."""
+"""PNG plots of the Kim, Kim & Ahn reproduction, like the paper's Figs. 8-11 (Agg backend)."""
 
 import matplotlib
 
@@ -42,7 +42,7 @@ def case_figure(gf, tuning, result, summary):
     axes[2].set_ylabel("k_r after period")
     axes[2].set_xlabel("t (s)")
     axes[2].legend()
-    fig.suptitle(f"seed 000, G_f {gf}, {tuning} k_r (cf. paper Fig. {FIGURE[(gf, tuning)]})")
+    fig.suptitle(f"Kim, Kim & Ahn, G_f {gf}, {tuning} k_r (cf. paper Fig. {FIGURE[(gf, tuning)]})")
     fig.tight_layout()
     return fig
 

@@ -1,7 +1,7 @@
-"""Seed 000 reproduction (Section IV): SCARA + computed torque + repetitive control, four cases.
+"""Kim, Kim & Ahn reproduction (Section IV): SCARA + computed torque + repetitive control, four cases.
 
 {fixed k_r = 0.3, fuzzy from 0.3} x {G_f exact (26), G_f with 10 % error (27)}. The loop runs as
-generated C (``seed000_sim_run``: RK4 on the generated forward dynamics, computed torque, reference)
+generated C (``fuzzy_repetitive_simulation_run``: RK4 on the generated forward dynamics, computed torque, reference)
 with the generated controller; for the software-in-the-loop check the same C loop is driven by the
 pure-Python controller through a callback, and a plain NumPy loop is the speed baseline.
 """
@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from symrep.simulation.progress import no_progress
 from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.control.repetitive_controller import RepetitiveController
 from symrep.apps.fuzzy_repetitive.design import PERIOD, SAMPLE_TIME, controller_designs
@@ -52,7 +53,7 @@ def mu_hat(generated_dir=GENERATED):
 
 
 def sim_config(samples, substeps, generated_dir=GENERATED):
-    """The ``seed000_sim_config`` of a run."""
+    """The ``fuzzy_repetitive_simulation_config`` of a run."""
     SimConfig = structures(generated_dir)[3]
     q0, v0 = initial_state()
     cfg = SimConfig(dt=SAMPLE_TIME, substeps=substeps, samples=samples)
@@ -81,11 +82,12 @@ def run_native(gf, tuning, periods, substeps, generated_dir=GENERATED, gf_pertur
     name = "consistent" if (gf, gf_perturbed) == ("perturbed", "consistent") else gf
     config = builtin_config(f"{name}_{tuning}", generated_dir)
     for axis in range(2):
-        check(lib.seed000_rc_init(ctypes.byref(context.axis[axis]), ctypes.byref(config)), "init")
+        check(lib.fuzzy_repetitive_init(ctypes.byref(context.axis[axis]), ctypes.byref(config)), "init")
     context.gain_log = pointer(gains)
     cfg = sim_config(samples, substeps, generated_dir)
     start = time.perf_counter()
-    status = lib.seed000_sim_run(ctypes.byref(cfg), ctypes.cast(lib.seed000_sim_rc_controller,
+    adapter = lib.fuzzy_repetitive_simulation_rc_controller
+    status = lib.fuzzy_repetitive_simulation_run(ctypes.byref(cfg), ctypes.cast(adapter,
                                                                 ctypes.c_void_p),
                                  ctypes.byref(context), pointer(e), pointer(ur), pointer(e_fine))
     seconds = time.perf_counter() - start
@@ -121,7 +123,7 @@ def run_python_controller(gf, tuning, periods, substeps, generated_dir=GENERATED
     callback = CONTROLLER(step)
     cfg = sim_config(samples, substeps, generated_dir)
     start = time.perf_counter()
-    status = lib.seed000_sim_run(ctypes.byref(cfg), ctypes.cast(callback, ctypes.c_void_p), None,
+    status = lib.fuzzy_repetitive_simulation_run(ctypes.byref(cfg), ctypes.cast(callback, ctypes.c_void_p), None,
                                  pointer(e), pointer(ur), pointer(e_fine))
     seconds = time.perf_counter() - start
     if failure:
@@ -192,9 +194,8 @@ def _params(params):
     return values
 
 
-def simulate(out_dir=None, params=None, generated_dir=GENERATED):
-    """``symrep simulate seed000``: the four cases, SIL match, step-halving check, plots."""
-    from symrep.cli.output import progress_bar
+def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_progress):
+    """``symrep simulate fuzzy-repetitive``: the four cases, SIL match, step-halving check, plots."""
     from symrep.apps.fuzzy_repetitive.numpy_loop import run_numpy
     from symrep.apps.fuzzy_repetitive.plots import write_plots
 
@@ -202,7 +203,7 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED):
     periods, substeps, variant = p["periods"], p["substeps"], p["gf_perturbed"]
     steps = len(CASES) * (1 + p["sil"] + p["numpy_baseline"]) + p["halving_check"]
     results, cases, sil, numpy_seconds = {}, [], [], 0.0
-    with progress_bar("seed000 cases", steps) as advance:
+    with progress("fuzzy repetitive cases", steps) as advance:
         start = time.perf_counter()
         for gf, tuning in CASES:
             results[(gf, tuning)] = run_native(gf, tuning, periods, substeps, generated_dir, variant)
@@ -278,7 +279,7 @@ def _tables(document):
                      f"{paper[0]} / {paper[1]}",
                      f"{c['final_gain'][0]:.3f} / {c['final_gain'][1]:.3f}",
                      f"{c['paper']['final_gain'][0]} / {c['paper']['final_gain'][1]}"])
-    tables = [{"title": "seed 000: convergence (last |e| > 0.002 / 0.01 rad) and final k_r",
+    tables = [{"title": "Kim, Kim & Ahn: convergence (last |e| > 0.002 / 0.01 rad) and final k_r",
                "columns": ["case", "ours t1 / t2 (s)", "paper (s)", "ours k_r", "paper k_r"],
                "rows": rows}]
     extra = [["four cases, generated C (s)", f"{document['wall_time_s']['four_cases_generated_c']:.3f}"]]
@@ -299,19 +300,21 @@ def _tables(document):
     return tables
 
 
-def demo_rows():
-    """``symrep demo`` step: the four cases (plots under out/seed000/) as summary rows."""
-    document = simulate(out_dir=Path("out") / "seed000")
+def demo_rows(progress=no_progress):
+    """``symrep demo`` step: the four cases (plots under out/fuzzy-repetitive/) as summary rows."""
+    document = simulate(out_dir=Path("out") / "fuzzy-repetitive", progress=progress)
     rows = []
     for c in document["cases"]:
         t, k = c["convergence_time_s"], c["final_gain"]
         paper = c["paper"]
-        rows.append((f"seed 000 {c['gf']}/{c['tuning']}: convergence t1/t2, final k_r",
+        rows.append((f"fuzzy repetitive {c['gf']}/{c['tuning']}: convergence t1/t2, final k_r",
                      f"{t[0]:.1f}/{t[1]:.1f} s, {k[0]:.3f}/{k[1]:.3f} (paper "
                      f"{paper['convergence_time_s'][0]}/{paper['convergence_time_s'][1]} s, "
                      f"{paper['final_gain'][0]}/{paper['final_gain'][1]})"))
     sil = max(max(r["e"], r["ur"], r["gain"]) for r in document["sil_max_abs_difference"])
-    rows.append(("seed 000 SIL: max |generated C - Python controller|", f"{sil:.3g}"))
-    rows.append(("seed 000 four cases in generated C", f"{document['wall_time_s']['four_cases_generated_c']:.2f} s"))
-    rows.append(("seed 000 expected shape", ", ".join(f"{k}={v}" for k, v in document["expected_shape"].items())))
+    rows.append(("fuzzy repetitive SIL: max |generated C - Python controller|", f"{sil:.3g}"))
+    rows.append(("fuzzy repetitive four cases in generated C",
+                 f"{document['wall_time_s']['four_cases_generated_c']:.2f} s"))
+    rows.append(("fuzzy repetitive expected shape",
+                 ", ".join(f"{k}={v}" for k, v in document["expected_shape"].items())))
     return rows

@@ -1,10 +1,12 @@
-"""Emission unit of seed 000: the reference (21) and computed-torque law (11), (15) as stateless
-functions, the repetitive controller with its fuzzy tuner (``templates/c/repetitive_controller.*``)
+"""Emission unit of the fuzzy repetitive controller (Kim, Kim & Ahn): the reference (21) and the
+computed-torque law (11), (15) as stateless functions, the repetitive controller with its fuzzy tuner (``templates/c/repetitive_controller.*``)
 and the software-in-the-loop simulation loop (``templates/c/repetitive_simulation.*``) that drives
 the generated SCARA plant with it.
 
-C symbols: ``seed000_reference``, ``seed000_computed_torque``, ``seed000_rc_*`` (controller, and
-the const configurations ``seed000_rc_<gf>_<tuning>`` of Section IV), ``seed000_sim_*``.
+C symbols: ``fuzzy_repetitive_reference``, ``fuzzy_repetitive_computed_torque`` (``c/fuzzy_repetitive.h``),
+``fuzzy_repetitive_*`` (controller, and the const configurations ``fuzzy_repetitive_<gf>_<tuning>``
+of Section IV; ``c/fuzzy_repetitive_controller.h``), ``fuzzy_repetitive_simulation_*``
+(``c/fuzzy_repetitive_simulation.h``).
 """
 
 import sympy as sp
@@ -20,8 +22,10 @@ from symrep.control.fuzzy_tuner import FuzzyTuner
 from symrep.apps.fuzzy_repetitive.design import KD, KP, PERIOD_S, controller_designs
 from symrep.models import load_model
 
-NAME = "seed000"
-RC, SIM = f"{NAME}_rc", f"{NAME}_sim"
+NAME = "fuzzy_repetitive"
+# C prefixes of the controller and of the simulation loop, and their header files
+RC, SIM = NAME, f"{NAME}_simulation"
+RC_HEADER, SIM_HEADER = f"{NAME}_controller", SIM
 LIMITS = {"max_period": 512, "max_nq": 4, "max_gf": 8, "max_points": 1001}
 _printer = C99CodePrinter()
 
@@ -106,37 +110,37 @@ def _designs():
 def controller_files(origin, model):
     """The controller and simulation-loop files rendered from their templates."""
     common = {"origin": origin, "version": __version__, "op_count": None, **LIMITS}
-    rc = {"prefix": RC, "macro": RC.upper(), "guard": f"SYMREP_{RC.upper()}_H",
-          "header": f"{RC}.h", "designs": _designs(), **common}
-    sim = {"prefix": SIM, "macro": SIM.upper(), "guard": f"SYMREP_{SIM.upper()}_H",
-           "header": f"{SIM}.h", "model": model.name, "model_header": f"{model.name}.h",
-           "unit_header": f"{NAME}.h", "controller_header": f"{RC}.h", "controller_prefix": RC,
+    rc = {"prefix": RC, "macro": RC.upper(), "guard": f"SYMREP_{RC_HEADER.upper()}_H",
+          "header": f"{RC_HEADER}.h", "designs": _designs(), **common}
+    sim = {"prefix": SIM, "macro": SIM.upper(), "guard": f"SYMREP_{SIM_HEADER.upper()}_H",
+           "header": f"{SIM_HEADER}.h", "model": model.name, "model_header": f"{model.name}.h",
+           "unit_header": f"{NAME}.h", "controller_header": f"{RC_HEADER}.h", "controller_prefix": RC,
            "forward": f"{model.name}_forward_dynamics", "torque": f"{NAME}_computed_torque",
            "reference": f"{NAME}_reference", **common}
     return {
-        f"c/{RC}.h": render("c/repetitive_controller.h.jinja", filename=f"{RC}.h", **rc),
-        f"c/{RC}.c": render("c/repetitive_controller.c.jinja", filename=f"{RC}.c", **rc),
-        f"c/{SIM}.h": render("c/repetitive_simulation.h.jinja", filename=f"{SIM}.h", **sim),
-        f"c/{SIM}.c": render("c/repetitive_simulation.c.jinja", filename=f"{SIM}.c", **sim),
+        f"c/{RC_HEADER}.h": render("c/repetitive_controller.h.jinja", filename=f"{RC_HEADER}.h", **rc),
+        f"c/{RC_HEADER}.c": render("c/repetitive_controller.c.jinja", filename=f"{RC_HEADER}.c", **rc),
+        f"c/{SIM_HEADER}.h": render("c/repetitive_simulation.h.jinja", filename=f"{SIM_HEADER}.h", **sim),
+        f"c/{SIM_HEADER}.c": render("c/repetitive_simulation.c.jinja", filename=f"{SIM_HEADER}.c", **sim),
     }
 
 
 def build_unit(model_ref):
-    """The seed 000 unit, driving the serial-chain model ``model_ref`` (the SCARA)."""
+    """The fuzzy repetitive unit, driving the serial-chain model ``model_ref`` (the SCARA)."""
     model = load_model(model_ref)
-    origin = f"seed 000 design (symrep/control/seed000_design.py) on {origin_of(model)}"
+    origin = f"fuzzy repetitive design (symrep/apps/fuzzy_repetitive/design.py) on {origin_of(model)}"
     return EmitUnit(
         name=NAME, model=NAME, origin=origin,
-        description="Seed 000: reference (21) and computed torque (11), (15) for the SCARA",
+        description="Fuzzy repetitive control: reference (21) and computed torque (11), (15) for the SCARA",
         functions=[reference_function(), computed_torque_function()],
         parameters={"Kp": float(KP), "Kd": float(KD), "period_s": PERIOD_S},
         extra_files=controller_files(origin, model),
         extra_manifest={
-            "controller": {"header": f"c/{RC}.h", "source": f"c/{RC}.c",
+            "controller": {"header": f"c/{RC_HEADER}.h", "source": f"c/{RC_HEADER}.c",
                            "state_struct": f"{RC}_state", "config_struct": f"{RC}_config",
                            "functions": [f"{RC}_init", f"{RC}_reset", f"{RC}_step", f"{RC}_gain"],
                            "configs": [f"{RC}_{name}" for name, _ in _designs()], **LIMITS},
-            "simulation": {"header": f"c/{SIM}.h", "source": f"c/{SIM}.c",
+            "simulation": {"header": f"c/{SIM_HEADER}.h", "source": f"c/{SIM_HEADER}.c",
                            "functions": [f"{SIM}_run", f"{SIM}_rc_controller"],
                            "plant": f"{model.name}_forward_dynamics"},
         },

@@ -1,8 +1,8 @@
-"""Closed loop of seed 001: a plant ``a = forward_dynamics(q, v, tau)``, a reference
+"""Closed loop of Hong (2007): a plant ``a = forward_dynamics(q, v, tau)``, a reference
 ``(q_d, q_d') = reference.sample(t)`` and the PID (35) sampled every ``dt`` (zero-order hold).
 
 The plant interface is deliberately small so any generated forward dynamics can be used: the
-motion simulator (``motion_simulator_forward_dynamics``, seed 001) or, for tests, the SCARA
+motion simulator (``motion_simulator_forward_dynamics``, Hong (2007)) or, for tests, the SCARA
 (``scara_forward_dynamics``). Friction (Coulomb + viscous at the motors, the paper's disturbance)
 is part of the generated forward dynamics. The plant is integrated by classical RK4 with
 ``substeps`` steps per sample; the controller is the generated C (``controller="c"``, software in

@@ -1,4 +1,4 @@
-"""Proof obligations of seed 001's inverse-optimal H-infinity PID, equations (22)-(46).
+"""Proof obligations of Hong's inverse-optimal H-infinity PID, equations (22)-(46).
 
 Standalone provider (no model file): every check runs on a generic Lagrange system with n joints
 -- symmetric M, C constrained only by Mdot = C + C^T -- see :mod:`symrep.control.hinf_pid.symbolic`.
@@ -14,7 +14,7 @@ from symrep.control.hinf_pid import bound, conditions, symbolic as hs
 from symrep.proofs.exact import equal, positivity_certificate, zero_residual
 from symrep.proofs.obligation import Obligation, Verdict
 
-MODEL = "seed001"
+MODEL = "hinf_pid"
 JOINT_COUNTS = (1, 2, 3)
 
 
@@ -387,7 +387,7 @@ def _per_n(n):
 
 
 def obligations():
-    """Every seed-001 obligation: per joint count, then the n-free ones."""
+    """Every Hong (2007) obligation: per joint count, then the n-free ones."""
     result = [o for n in JOINT_COUNTS for o in _per_n(n)]
     result += [
         Obligation("hinf_pid_bound_40_printed", MODEL,

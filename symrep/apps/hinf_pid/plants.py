@@ -1,4 +1,4 @@
-"""Plants and references for the seed-001 closed loop, by name (so a Dask task can rebuild them).
+"""Plants and references for the Hong (2007) closed loop, by name (so a Dask task can rebuild them).
 
 * ``motion_simulator`` -- the paper's plant (issue 4): generated
   ``motion_simulator_forward_dynamics`` (M, C, g and Coulomb + viscous motor friction of the

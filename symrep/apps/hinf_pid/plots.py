@@ -1,4 +1,4 @@
-"""PNG plots of the seed-001 gain studies, like the paper's Figs. 6-7 (joint errors over time)."""
+"""PNG plots of the Hong (2007) gain studies, like the paper's Figs. 6-7 (joint errors over time)."""
 
 import textwrap
 from pathlib import Path

@@ -1,4 +1,4 @@
-"""``symrep simulate seed001``: the gain studies of Tables 1 and 2 of seed 001 (Hong 2007).
+"""``symrep simulate hinf-pid``: the gain studies of Tables 1 and 2 of Hong (2007) (Hong 2007).
 
 Every table row is one independent closed-loop run (:mod:`symrep.apps.hinf_pid.loop`): the
 plant's generated forward dynamics with Coulomb + viscous friction at the motors (the paper's
@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from symrep.cli.output import progress_bar
+from symrep.simulation.progress import no_progress
 from symrep.runtime.native import GENERATED, build_library
 from symrep.apps.hinf_pid import tuning
 from symrep.control.hinf_pid.law import PidGains
@@ -53,7 +53,7 @@ def _number(params, key, default, low, high, cast=float):
     except ValueError:
         value = None
     if value is None or not (low <= value <= high):
-        raise SymrepError(f"simulate seed001: --param {key}: {PARAMS[key]} (got {params[key]!r})")
+        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {params[key]!r})")
     return value
 
 
@@ -65,7 +65,7 @@ def _floats(params, key, default):
     except ValueError:
         values = ()
     if not values or not all(np.isfinite(v) and v > 0 for v in values):
-        raise SymrepError(f"simulate seed001: --param {key}: {PARAMS[key]} (got {params[key]!r})")
+        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {params[key]!r})")
     return values
 
 
@@ -77,14 +77,14 @@ def _pairs(params, key, default):
     except ValueError:
         pairs = ()
     if not pairs or not all(len(p) == 2 and all(np.isfinite(x) and x > 0 for x in p) for p in pairs):
-        raise SymrepError(f"simulate seed001: --param {key}: {PARAMS[key]} (got {params[key]!r})")
+        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {params[key]!r})")
     return pairs
 
 
 def _choice(params, key, default, options):
     value = params.get(key, default)
     if value not in options:
-        raise SymrepError(f"simulate seed001: --param {key}: {PARAMS[key]} (got {value!r})")
+        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {value!r})")
     return value
 
 
@@ -92,7 +92,7 @@ def parse_params(params):
     """Validated settings from the ``--param`` strings (errors name the key and its range)."""
     unknown = sorted(set(params) - set(PARAMS))
     if unknown:
-        raise SymrepError(f"simulate seed001: unknown --param {unknown}; known: {sorted(PARAMS)}")
+        raise SymrepError(f"simulate hinf-pid: unknown --param {unknown}; known: {sorted(PARAMS)}")
     settings = {
         "plant": _choice(params, "plant", "motion_simulator", PLANTS),
         "dt": _number(params, "dt", 1e-3, 1e-5, 1e-2),
@@ -236,12 +236,12 @@ def human_tables(table1, table2, units):
     ]
 
 
-def simulate(out_dir=None, params=None):
-    """Run both gain studies; the JSON document of ``symrep simulate seed001``."""
+def simulate(out_dir=None, params=None, progress=no_progress):
+    """Run both gain studies; the JSON document of ``symrep simulate hinf-pid``."""
     settings = parse_params(params or {})
     build_library(settings["generated_dir"])          # once, before workers load it
     work = tasks(settings)
-    with progress_bar("seed001 closed loops", len(work)) as advance:
+    with progress("H-infinity PID closed loops", len(work)) as advance:
         outcomes = run_sweep(run_case, work, scheduler=settings["scheduler"],
                              workers=settings["workers"],
                              advance=lambda task: advance(f"{task['table']} k={task['k']:g} "
@@ -268,22 +268,22 @@ def simulate(out_dir=None, params=None):
     return document
 
 
-def demo_rows():
+def demo_rows(progress=no_progress):
     """``symrep demo`` summary: the Tables 1-2 ratios against (41)/(46) on the default plant."""
-    document = simulate(out_dir=Path("out") / "seed001", params={})
+    document = simulate(out_dir=Path("out") / "hinf-pid", params={}, progress=progress)
     rows = []
     for row in document["table1"]:
         if row["x_ratio"] is not None:
-            rows.append((f"seed 001 Table 1 k={row['k']:g} gamma={row['gamma']:g}",
+            rows.append((f"H-infinity PID Table 1 k={row['k']:g} gamma={row['gamma']:g}",
                          f"||x|| ratio {row['x_ratio']:.3f}, ||e|| ratio {row['e_ratio']:.3f}, "
                          f"(41) {row['predicted_ratio']:.3f}, quasi-static {row['quasi_static_ratio']:.3f}"))
     for row in document["table2"]:
         if row["x_ratio"] is not None:
-            rows.append((f"seed 001 Table 2 {row['kp']:g}/{row['ki']:g}",
+            rows.append((f"H-infinity PID Table 2 {row['kp']:g}/{row['ki']:g}",
                          f"||x|| ratio {row['x_ratio']:.3f}, ||e|| ratio {row['e_ratio']:.3f}, "
                          f"(46) {row['predicted_ratio']:.3f}"))
     for failure in document["failures"]:
         task = failure["task"]
-        rows.append((f"seed 001 {task['table']} k={task['k']:g} gamma={task['gamma']:g} "
+        rows.append((f"H-infinity PID {task['table']} k={task['k']:g} gamma={task['gamma']:g} "
                      f"{task['kp']:g}/{task['ki']:g} failed", failure["error"][:100]))
     return rows

@@ -1,4 +1,4 @@
-"""Tuning-law predictions of seed 001: the composite rule (41) and the optimality prediction (46).
+"""Tuning-law predictions of Hong (2007): the composite rule (41) and the optimality prediction (46).
 
 (41): ``|s| ∝ f(k, gamma) = gamma^2 / sqrt(2 k gamma^2 + 1)``, so going from gamma_u (row above)
 to gamma_c (this row) at fixed k the error shrinks by ``f(k, gamma_u) / f(k, gamma_c)`` -- the

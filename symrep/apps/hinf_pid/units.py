@@ -1,4 +1,4 @@
-"""Emission unit of seed 001's PID (35): the stateless law and a stateful controller.
+"""Emission unit of Hong's PID (35): the stateless law and a stateful controller.
 
 * ``hinf_pid_torque`` (C backend + CasADi): ``tau = -u`` with u the optimal control (27) *derived*
   from V = x^T P x / 2 (P (28), R (32)) by :func:`symrep.control.hinf_pid.symbolic.optimal_control`
@@ -20,7 +20,7 @@ from symrep.control.hinf_pid import symbolic as hs
 
 NAME = "hinf_pid"
 JOINTS = 2          # the motion simulator's actuated joints theta_11, theta_12
-ORIGIN = "seed 001 eq. (27), (35) (symrep/control/hinf_pid/symbolic.py)"
+ORIGIN = "Hong (2007) eq. (27), (35) (symrep/control/hinf_pid/symbolic.py)"
 
 
 def derived_torque(n):
@@ -46,7 +46,7 @@ def torque_spec(n=JOINTS):
     rename = _real(list(k) + list(kp) + list(ki) + [gains.gamma])
     real = lambda m: m.xreplace(rename)  # noqa: E731
     return FunctionSpec(
-        f"{NAME}_torque", "seed001",
+        f"{NAME}_torque", "hinf_pid",
         "PID torque (35) tau = (K + I/gamma^2)(e' + K_P e + K_I int e), derived from (27).",
         (Port("k", real(k), "N m s/rad", "diagonal of K (> 0)"),
          Port("kp", real(kp), "1/s", "diagonal of K_P (> 0)"),
@@ -82,8 +82,8 @@ STATE_LAYOUT = ["double k[JOINTS]", "double kp[JOINTS]", "double ki[JOINTS]", "d
 def build_unit():
     """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters)."""
     return EmitUnit(
-        name=NAME, model="seed001", origin=ORIGIN,
-        description="Inverse-optimal H-infinity PID (35) of seed 001; gains are arguments.",
+        name=NAME, model="hinf_pid", origin=ORIGIN,
+        description="Inverse-optimal H-infinity PID (35) of Hong (2007); gains are arguments.",
         functions=[torque_spec()], parameters={"joints": JOINTS},
         extra_files=controller_files(),
         extra_manifest={"controller": {

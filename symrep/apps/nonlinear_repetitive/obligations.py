@@ -1,4 +1,4 @@
-"""Proof obligations of seed 002 (Seo & Lee, repetitive control for g(x) x^(n) + f(x) = u):
+"""Proof obligations of Seo & Lee x^(n) + f(x) = u):
 the steps (4)-(19) of the proof of Theorem 1, each an exact symbolic check.
 
 Identities are decided by :func:`symrep.proofs.exact.zero_residual` (plant functions f, g and the
@@ -9,7 +9,7 @@ non-negative slack symbols, ``|z|`` as the symbol ``zeta >= 0`` and ``sign(z) q`
 ``q``) as a symbol ``rho_q``. Printed claims that fail are obligations with ``erratum=True``,
 refuted by an exact residual or an exact admissible witness, next to the corrected statement.
 
-What the checks settle (see ``docs/seed002.md``):
+What the checks settle (see ``docs/apps/nonlinear_repetitive.md``):
 
 * u_f must be ``-(alpha/2) z - k_l ||x - x_d|| sign(z)`` (full state-error norm).
 * The rate eta = k_a/(2 g_u) of (10) holds (conservatively; 2 k_a/g_u also holds).
@@ -30,7 +30,7 @@ from symrep.proofs.exact import equal, zero_residual
 from symrep.proofs.nonnegativity import certified_nonnegative, refuted_at
 from symrep.proofs.obligation import Obligation, Verdict
 
-MODEL = "seed002"
+MODEL = "nonlinear_repetitive"
 ORDERS = (2, 3)   # the generic identities are checked for these plant orders n
 
 t, tau = sp.symbols("t tau", real=True)
@@ -400,7 +400,7 @@ def check_hybrid_robust_branch():
 
 
 def obligations():
-    """All seed-002 proof obligations (model-free: they hold for every plant of the class)."""
+    """All Seo & Lee proof obligations (model-free: they hold for every plant of the class)."""
     O = Obligation
     eta_paper = k_a / (2 * g_u)
     return [

@@ -1,4 +1,4 @@
-"""PNG plots of ``symrep simulate seed002`` (matplotlib, Agg backend)."""
+"""PNG plots of ``symrep simulate nonlinear-repetitive`` (matplotlib, Agg backend)."""
 
 import matplotlib
 

@@ -1,4 +1,4 @@
-"""``symrep simulate seed002``: the example plant under the repetitive controller (7), against the
+"""``symrep simulate nonlinear-repetitive``: the example plant under the repetitive controller (7), against the
 classic constant-magnitude switching controller, with the figures Theorem 1 predicts.
 
 Reported (``--json`` gives the same document):
@@ -19,15 +19,15 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from symrep.cli.output import progress_bar
+from symrep.simulation.progress import no_progress
 from symrep.control.nonlinear_repetitive.controller import RepetitiveController, classic_switching
-from symrep.control.nonlinear_repetitive.plant import Plant
+from symrep.simulation.nonlinear_class_plant import Plant
 from symrep.errors import SymrepError
 from symrep.models import load_model
-from symrep.proofs.nonlinear_class import reference_input
+from symrep.control.nonlinear_repetitive.law import reference_input
 from symrep.simulation.nonlinear_class_loop import run_closed_loop
 
-DEFAULT_MODEL = "seed002_pendulum"
+DEFAULT_MODEL = "pendulum"
 PARAMS = {"model": "shipped model name or TOML path of kind nonlinear_class",
           "periods": "integer number of periods in [2, 1000]"}
 
@@ -35,10 +35,11 @@ PARAMS = {"model": "shipped model name or TOML path of kind nonlinear_class",
 def _parse_params(params):
     unknown = sorted(set(params) - set(PARAMS))
     if unknown:
-        raise SymrepError(f"simulate seed002: unknown --param {unknown}; known: {PARAMS}")
+        raise SymrepError(f"simulate nonlinear-repetitive: unknown --param {unknown}; known: {PARAMS}")
     model = load_model(params.get("model", DEFAULT_MODEL))
     if model.kind != "nonlinear_class":
-        raise SymrepError(f"simulate seed002: --param model must be of kind nonlinear_class (got {model.kind})")
+        raise SymrepError("simulate nonlinear-repetitive: --param model must be of kind nonlinear_class "
+                          f"(got {model.kind})")
     periods = model.periods
     if "periods" in params:
         try:
@@ -46,7 +47,8 @@ def _parse_params(params):
         except ValueError:
             periods = -1
         if not 2 <= periods <= 1000:
-            raise SymrepError(f"simulate seed002: --param periods {PARAMS['periods']} (got {params['periods']!r})")
+            raise SymrepError(f"simulate nonlinear-repetitive: --param periods {PARAMS['periods']} "
+                              f"(got {params['periods']!r})")
     return model, periods
 
 
@@ -131,7 +133,7 @@ def _tables(result):
     p, k = result["comparison"]["paper"], result["comparison"]["classic"]
     conv = result["convergence"]["paper_rate"]
     return [
-        {"title": "seed 002: repetitive controller (7), per period",
+        {"title": "nonlinear repetitive: repetitive controller (7), per period",
          "columns": ["period", "max|e| rad", "max|z|", "TV(u)", "max|u_i - u_i(prev)|", "rms(u_i - u_d)"],
          "rows": rows},
         {"title": "chattering: (7) vs classic -K sign(z) switching",
@@ -162,10 +164,10 @@ def _runs(model, periods, advance):
             for name, ctl in controllers.items()}
 
 
-def simulate(out_dir=None, params=None):
-    """Run the seed-002 reproduction; returns the JSON document (see the module docstring)."""
+def simulate(out_dir=None, params=None, progress=no_progress):
+    """Run the Seo & Lee reproduction; returns the JSON document (see the module docstring)."""
     model, periods = _parse_params(params or {})
-    with progress_bar("seed002 closed loops", 3 * periods) as advance:
+    with progress("nonlinear repetitive closed loops", 3 * periods) as advance:
         runs = _runs(model, periods, advance)
     t = runs["paper"].t
     u_d = np.broadcast_to(sp.lambdify(model.t, reference_input(model), "numpy")(t), t.shape)
@@ -193,18 +195,18 @@ def simulate(out_dir=None, params=None):
     return result
 
 
-def demo_rows():
-    """Summary rows for ``symrep demo`` (plots to ``out/seed002/``)."""
-    result = simulate(out_dir=Path("out") / "seed002", params={})
+def demo_rows(progress=no_progress):
+    """Summary rows for ``symrep demo`` (plots to ``out/nonlinear-repetitive/``)."""
+    result = simulate(out_dir=Path("out") / "nonlinear-repetitive", params={}, progress=progress)
     conv = result["convergence"]["paper_rate"]
     paper, classic = result["comparison"]["paper"], result["comparison"]["classic"]
     return [
-        ("seed 002: z into R_z", f"r = {conv['radius']:.3f} entered at t = {conv['entry_time']} s, "
+        ("nonlinear repetitive: z into R_z", f"r = {conv['radius']:.3f} entered at t = {conv['entry_time']} s, "
                                  f"stays: {conv['stays_after_entry']}, under envelope (15): "
                                  f"{conv['envelope_holds_robust_phase']}"),
-        ("seed 002: max|e| last period", f"{paper['steady_state_max_abs_e']:.2e} rad (classic "
+        ("nonlinear repetitive: max|e| last period", f"{paper['steady_state_max_abs_e']:.2e} rad (classic "
                                          f"{classic['steady_state_max_abs_e']:.2e}), decreasing: "
                                          f"{paper['max_abs_e_decreasing_every_period']}"),
-        ("seed 002: TV(u) per period", f"{paper['total_variation_u_last_period']:.0f} (classic K sign z: "
+        ("nonlinear repetitive: TV(u) per period", f"{paper['total_variation_u_last_period']:.0f} (classic K sign z: "
                                        f"{classic['total_variation_u_last_period']:.0f})"),
     ]

@@ -1,4 +1,4 @@
-"""The generated functions of the motion simulator (seed 001): IK, loop closure, Jacobians, M, C,
+"""The generated functions of the motion simulator (Hong (2007)): IK, loop closure, Jacobians, M, C,
 g, friction and dynamics at a pose (stateless FunctionSpecs through the core backends), plus the
 Newton forward kinematics and the forward dynamics ``(q, v, tau) -> a`` rendered from
 ``templates/c/motion_simulator_solve.{c,h}.jinja`` and, for CasADi, built on ``rootfinder``.
@@ -152,7 +152,7 @@ def motion_simulator_functions(model):
     return specs
 
 
-def _fk_casadi(closure, name):
+def forward_kinematics_casadi(closure, name):
     """CasADi forward kinematics ``(theta, guess) -> pose``: rootfinder (Newton) on f(pose, theta)."""
     pose, theta = ca.SX.sym("pose", 2), ca.SX.sym("theta", 2)
     residual = ca.Function("residual", [pose, theta], [closure(pose, theta)[0]])
@@ -163,7 +163,7 @@ def _fk_casadi(closure, name):
     return ca.Function(name, [theta_mx, guess], [solver(guess, theta_mx)], ["theta", "guess"], ["pose"])
 
 
-def _fd_casadi(fk, at_pose, name):
+def forward_dynamics_casadi(fk, at_pose, name):
     """CasADi forward dynamics ``(q, v, tau) -> a`` with the pose from ``fk`` started at (0, 0)."""
     q, v, tau = ca.MX.sym("q", 2), ca.MX.sym("v", 2), ca.MX.sym("tau", 2)
     pose = fk(q, ca.DM.zeros(2))
@@ -206,8 +206,8 @@ def build_unit(model_ref):
                         description=f"{model.description}: dynamics (21) in the motor angles",
                         functions=shared, parameters=parameters)
     casadi = {s.name: casadi_function(s) for s in specs.values()}
-    fk = _fk_casadi(casadi[f"{p}_loop_closure"], f"{p}_forward_kinematics")
-    fd = _fd_casadi(fk, casadi[f"{p}_forward_dynamics_at_pose"], f"{p}_forward_dynamics")
+    fk = forward_kinematics_casadi(casadi[f"{p}_loop_closure"], f"{p}_forward_kinematics")
+    fd = forward_dynamics_casadi(fk, casadi[f"{p}_forward_dynamics_at_pose"], f"{p}_forward_dynamics")
     files = {f"casadi/{p}_forward_kinematics.casadi": serialized(fk),
              f"casadi/{p}_forward_dynamics.casadi": serialized(fd)}
     solve = {"fk": f"{p}_forward_kinematics", "fd": f"{p}_forward_dynamics",

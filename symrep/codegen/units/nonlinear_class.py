@@ -1,9 +1,9 @@
-"""Emission unit of a seed-002 model (kind ``nonlinear_class``): the plant's f, g and forward map,
+"""Emission unit of a Seo & Lee model (kind ``nonlinear_class``): the plant's f, g and forward map,
 the reference, the controller (7)'s terms as stateless functions, and the stateful controller
 (7) with its one-period learning memory rendered from ``templates/c/nonlinear_repetitive.*.jinja``.
 
-C symbols are prefixed with the model name, e.g. ``seed002_pendulum_plant_g`` and
-``seed002_pendulum_controller_step``.
+C symbols are prefixed with the model name, e.g. ``pendulum_plant_g`` and
+``pendulum_controller_step``.
 """
 
 import sympy as sp

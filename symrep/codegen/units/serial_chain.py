@@ -37,7 +37,7 @@ def serial_chain_functions(derived, model_name):
     g_out = Port("g", g, "N m", "generalized gravity torque g(q)")
     p = model_name
     specs = [
-        FunctionSpec(f"{p}_mass_matrix", p, "Joint-space inertia matrix M(q) (seed 000 eq. (10): mu).",
+        FunctionSpec(f"{p}_mass_matrix", p, "Joint-space inertia matrix M(q) (Kim, Kim & Ahn eq. (10): mu).",
                      (q_in,), (M_out,)),
         FunctionSpec(f"{p}_coriolis_matrix", p,
                      "Coriolis matrix C(q, v) from Christoffel symbols; V(q, v) = C v (eq. (10)).",

@@ -1,4 +1,4 @@
-"""The composite-error bound (36)-(40) of seed 001: its exact algebra, the printed step that is
+"""The composite-error bound (36)-(40) of Hong (2007): its exact algebra, the printed step that is
 wrong, a counterexample to the printed bound (40) and the corrected bound.
 
 Printed: from ``d/dt(s^T M s / 2) <= -s^T (K + I/(2 gamma^2)) s + gamma^2 |w|^2 / 2`` (37) the paper

@@ -1,4 +1,4 @@
-"""The inverse-optimal H-infinity PID of seed 001, equations (21)-(46), in SymPy for n joints.
+"""The inverse-optimal H-infinity PID of Hong (2007), equations (21)-(46), in SymPy for n joints.
 
 Two generic plants are used (both "generic symmetric M(q), generic C(q, v) constrained only by
 Mdot = C + C^T"):

@@ -1,2 +1,3 @@
-"""Seed 002: repetitive control of g(x) x^(n) + f(x) = u -- the law (7), its assumptions, the
-Python controller and the classic switching controller it is compared with."""
+"""Repetitive control of g(x) x^(n) + f(x) = u (Seo & Lee): the law (7), the Python controller
+and the classic switching controller it is compared with. The assumption checks are
+:mod:`symrep.proofs.nonlinear_class_assumptions`."""

@@ -1,5 +1,5 @@
-"""The repetitive controller (7) of seed 002 in discrete time, in Python (the reference the generated
-C controller is checked against, and the controller of ``symrep simulate seed002``).
+"""The repetitive controller (7) of Seo & Lee in discrete time, in Python (the reference the generated
+C controller is checked against, and the controller of ``symrep simulate nonlinear-repetitive``).
 
 Sampled at ``rate_hz``; one step at sample k:
 
@@ -17,7 +17,7 @@ learning "stops" outside ``|z| < eps``. Storing the robust-branch values too (``
 replays ``-(k_a + k_s ubar_d^2) z`` of the initial transient (about -100 N m on the example) one
 period later as if it were learned; the learning update removes such a short pulse only slowly
 (through the zero-order hold, z at a sample does not see that sample's input), so the tracking
-error stays about ten times larger (``symrep simulate seed002`` reports the ablation). With the
+error stays about ten times larger (``symrep simulate nonlinear-repetitive`` reports the ablation). With the
 memory held, the learning-case relation ``w(t - T) - u_d = u~_i(t) + gamma z``
 of (18) holds exactly and the integral term of V2 (16), taken over the memory, is constant while
 the robust branch acts, so (9) and (18) combine into one Lyapunov argument across mode switches.

@@ -1,9 +1,9 @@
-"""What ``symrep derive MODEL`` prints for a seed-002 model (kind ``nonlinear_class``)."""
+"""What ``symrep derive MODEL`` prints for a Seo & Lee model (kind ``nonlinear_class``)."""
 
 from symrep.control.nonlinear_repetitive.law import control_law
 from symrep.control.nonlinear_repetitive.plant import forward_map
 from symrep.models import load_model
-from symrep.proofs.nonlinear_class import reference_input
+from symrep.control.nonlinear_repetitive.law import reference_input
 
 
 def describe(model_ref, numeric=False):

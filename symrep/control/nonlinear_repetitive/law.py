@@ -1,4 +1,4 @@
-"""The repetitive controller (7) of seed 002 as SymPy expressions, in the form the proof checks
+"""The repetitive controller (7) of Seo & Lee as SymPy expressions, in the form the proof checks
 (:mod:`symrep.apps.nonlinear_repetitive.obligations`) settled.
 
 Error coordinates (5): ``E = x - x_d`` (the full state error ``(e, e', ..., e^(n-1))``),
@@ -125,3 +125,14 @@ def control_law(model):
         u_robust=robust_input(coords.z, c["k_a"], c["k_s"], c["ubar_d"]),
         eps=c["eps"],
     )
+
+
+def on_trajectory(model, expr, signal):
+    """``expr`` (in x1..xn) along ``signal(t)``: xi -> d^(i-1) signal / dt^(i-1)."""
+    return expr.xreplace({s: sp.diff(signal, model.t, i) for i, s in enumerate(model.state)})
+
+
+def reference_input(model):
+    """``u_d = g(x_d) x_d^(n) + f(x_d)`` (4) as an expression in t."""
+    n, x_d = model.n, model.x_d
+    return on_trajectory(model, model.g, x_d) * sp.diff(x_d, model.t, n) + on_trajectory(model, model.f, x_d)

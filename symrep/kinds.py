@@ -1,0 +1,89 @@
+"""Model kinds: what symrep does with a model file of each kind (derive, check, emit).
+
+The kind is the ``[model] kind`` field of a model file; its parser is in
+:mod:`symrep.models.loading`. Each entry here names the generic code of the kind: the quantities
+``symrep derive`` prints, the obligations ``symrep check --model`` runs and the emission units
+``symrep emit MODEL`` writes. No paper lives here: applications (:mod:`symrep.application`) choose
+which shipped models of a kind they check and emit.
+"""
+
+from dataclasses import dataclass
+from typing import Callable
+
+from symrep.errors import ModelError
+from symrep.models import load_model
+
+
+@dataclass(frozen=True)
+class ModelKind:
+    """The generic code of one model kind (callables take a model reference: name or path).
+
+    Attributes
+    ----------
+    name : str
+        The ``[model] kind`` value.
+    describe : callable
+        ``describe(model_ref, numeric=False) -> ({quantity: sympy object}, {parameter: value})``.
+    obligations : callable
+        ``obligations(model_ref) -> [Obligation]``: the structural claims checked for any model.
+    emission_units : callable
+        ``emission_units(model_ref) -> EmitUnit | [EmitUnit]``: what ``symrep emit MODEL`` writes.
+    """
+
+    name: str
+    describe: Callable
+    obligations: Callable
+    emission_units: Callable
+
+
+# Imported lazily so that loading a model or starting the CLI does not derive anything.
+def _serial_chain():
+    from symrep.codegen.units.serial_chain import build_unit
+    from symrep.mechanics.serial_chain_dynamics import describe
+    from symrep.proofs.serial_chain import obligations
+    return describe, obligations, build_unit
+
+
+def _nonlinear_class():
+    from symrep.codegen.units.nonlinear_class import build_unit
+    from symrep.control.nonlinear_repetitive.describe import describe
+    from symrep.proofs.nonlinear_class import obligations
+    return describe, obligations, build_unit
+
+
+def _motion_simulator():
+    from symrep.codegen.units.motion_simulator import build_unit
+    from symrep.mechanics.motion_simulator_describe import describe
+    from symrep.proofs.motion_simulator import obligations
+    return describe, obligations, build_unit
+
+
+def _lazy(loader, index):
+    def call(*args, **kwargs):
+        return loader()[index](*args, **kwargs)
+    return call
+
+
+def _kind(name, loader):
+    return ModelKind(name, _lazy(loader, 0), _lazy(loader, 1), _lazy(loader, 2))
+
+
+KINDS = {kind.name: kind for kind in (
+    _kind("serial_chain", _serial_chain),
+    _kind("nonlinear_class", _nonlinear_class),
+    _kind("motion_simulator", _motion_simulator),
+)}
+
+
+def kind_of(model_ref):
+    """The :class:`ModelKind` of a model (shipped name or TOML path), validating the model."""
+    model = load_model(model_ref)
+    if model.kind not in KINDS:
+        raise ModelError("model.kind", f"must be one of {sorted(KINDS)}", model.kind, str(model.path))
+    return KINDS[model.kind]
+
+
+def emission_units(model_ref):
+    """The :class:`~symrep.codegen.unit.EmitUnit` list of one model, from its kind."""
+    built = kind_of(model_ref).emission_units(model_ref)
+    return list(built) if isinstance(built, (list, tuple)) else [built]
