@@ -12,11 +12,11 @@ import skfuzzy
 
 from symrep.cli.main import main
 from symrep.control.fuzzy_tuner import FuzzyTuner
-from symrep.control.repetitive_controller import RepetitiveController
+from symrep.control.repetitive_controller import DiscreteRepetitiveController
 from symrep.apps.fuzzy_repetitive.design import controller_designs
 from symrep.errors import DomainError, SymrepError
 from symrep.apps.fuzzy_repetitive.reproduction import run_native, run_python_controller
-from symrep.apps.fuzzy_repetitive.native import NativeController, builtin_config, structures
+from symrep.apps.fuzzy_repetitive.native import NativeFuzzyRepetitive, builtin_config, structures
 
 
 def _skfuzzy_exponent(tuner, E, dE):
@@ -62,7 +62,7 @@ def _design(tuning="fuzzy", gf="exact"):
 
 def test_python_controller_implements_7():
     design, _ = _design("fixed")
-    controller = RepetitiveController(design)
+    controller = DiscreteRepetitiveController(design)
     rng = np.random.default_rng(0)
     e = rng.normal(size=3 * design.period)
     u = np.array([controller.step(x) for x in e])
@@ -84,7 +84,7 @@ def test_python_controller_implements_7():
 def test_tuned_gain_is_clamped():
     design, tuner = _design("fuzzy")
     design = dataclasses.replace(design, kr_max=0.35)
-    controller = RepetitiveController(design, tuner)
+    controller = DiscreteRepetitiveController(design, tuner)
     for p in range(6):   # error shrinking slowly from a large value: the rules multiply k_r
         for k in range(design.period):
             controller.step((0.9 ** p) * math.sin(2 * math.pi * k / design.period))
@@ -99,8 +99,8 @@ def _error_sequence(periods, period):
 @pytest.mark.parametrize("gf, tuning", [("exact", "fuzzy"), ("perturbed", "fixed")])
 def test_generated_controller_matches_python(gf, tuning):
     design, tuner = _design(tuning, gf)
-    native = NativeController(builtin_config(f"{gf}_{tuning}"))
-    python = RepetitiveController(design, tuner)
+    native = NativeFuzzyRepetitive(builtin_config(f"{gf}_{tuning}"))
+    python = DiscreteRepetitiveController(design, tuner)
     worst = 0.0
     for e in _error_sequence(8, design.period):
         u_c, status = native.step(e)
@@ -114,7 +114,7 @@ def test_generated_controller_matches_python(gf, tuning):
 
 
 def test_generated_controller_rejects_nonfinite_input_and_bad_config():
-    native = NativeController(builtin_config("exact_fuzzy"))
+    native = NativeFuzzyRepetitive(builtin_config("exact_fuzzy"))
     for e in _error_sequence(1, 100)[:50]:
         native.step(e)
     before = ctypes.string_at(ctypes.addressof(native.state), ctypes.sizeof(native.state))
@@ -125,11 +125,11 @@ def test_generated_controller_rejects_nonfinite_input_and_bad_config():
     config = Config.from_buffer_copy(builtin_config("exact_fixed"))
     config.period = 0
     with pytest.raises(SymrepError, match="SYMREP_ERR_ARGUMENT"):
-        NativeController(config)
+        NativeFuzzyRepetitive(config)
     config = Config.from_buffer_copy(builtin_config("exact_fixed"))
     config.kr = config.kr_max * 2
     with pytest.raises(SymrepError, match="SYMREP_ERR_ARGUMENT"):
-        NativeController(config)
+        NativeFuzzyRepetitive(config)
 
 
 def test_closed_loop_sil_generated_equals_python_controller():
@@ -156,12 +156,12 @@ def test_simulate_cli_json_shape(capsys, tmp_path):
 def test_generated_controller_with_a_q_filter_matches_python():
     design, tuner = _design("fuzzy", "perturbed")
     q = (0.0625, 0.25, 0.375, 0.25, 0.0625)          # binomial order 2: nq = 2
-    python = RepetitiveController(dataclasses.replace(design, q=q), tuner)
+    python = DiscreteRepetitiveController(dataclasses.replace(design, q=q), tuner)
     config = structures()[0].from_buffer_copy(builtin_config("perturbed_fuzzy"))
     config.nq = 2
     for i, tap in enumerate(q):
         config.q[i] = tap
-    native = NativeController(config)
+    native = NativeFuzzyRepetitive(config)
     worst = 0.0
     for e in _error_sequence(6, design.period):
         u_c, status = native.step(e)

@@ -14,8 +14,8 @@ from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
 from symrep.runtime.native import NativeFunction
 from symrep.codegen.units.nonlinear_class import build_unit, plant_functions
-from symrep.control.nonlinear_repetitive.controller import RepetitiveController
-from symrep.runtime.nonlinear_repetitive import GeneratedController
+from symrep.control.nonlinear_repetitive.controller import NonlinearRepetitiveController
+from symrep.runtime.nonlinear_repetitive import NativeNonlinearRepetitive
 from symrep.models import load_model
 from symrep.models.loading import resolve_model_path
 from symrep.simulation.nonlinear_class_loop import run_closed_loop
@@ -46,15 +46,15 @@ def test_generated_c_builds_strict_for_host_and_cortex_m4(generated):
 
 
 def test_closed_loop_with_generated_controller_matches_python(generated, model):
-    python = run_closed_loop(model, RepetitiveController(model), periods=3)
-    native = run_closed_loop(model, GeneratedController(model.name, generated), periods=3)
+    python = run_closed_loop(model, NonlinearRepetitiveController(model), periods=3)
+    native = run_closed_loop(model, NativeNonlinearRepetitive(model.name, generated), periods=3)
     assert (~python.learning).sum() > 10 and python.learning.sum() > 5000   # both modes exercised
     assert np.max(np.abs(python.u - native.u)) <= SIL_TOLERANCE * np.max(np.abs(python.u))
     assert np.max(np.abs(python.x - native.x)) <= SIL_TOLERANCE
 
 
 def test_memory_and_phase_follow_the_python_controller(generated, model):
-    python, native = RepetitiveController(model), GeneratedController(model.name, generated)
+    python, native = NonlinearRepetitiveController(model), NativeNonlinearRepetitive(model.name, generated)
     rng = np.random.default_rng(2)
     for _ in range(2500):
         x, xd = rng.normal(0, 0.2, 2), rng.normal(0, 0.2, 2)
@@ -70,7 +70,7 @@ def test_memory_and_phase_follow_the_python_controller(generated, model):
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_nonfinite_input_is_an_error_and_leaves_the_state_untouched(generated, model, bad):
-    native = GeneratedController(model.name, generated)
+    native = NativeNonlinearRepetitive(model.name, generated)
     for _ in range(7):
         native.step([0.3, 0.1], [0.0, 0.0])
     before = native.memory()
@@ -82,7 +82,7 @@ def test_nonfinite_input_is_an_error_and_leaves_the_state_untouched(generated, m
 
 
 def test_corrupted_head_and_null_state_are_argument_errors(generated, model):
-    native = GeneratedController(model.name, generated)
+    native = NativeNonlinearRepetitive(model.name, generated)
     native._state.head = 2000
     assert native.raw_step([0.0, 0.0], [0.0, 0.0])[0] == "SYMREP_ERR_ARGUMENT"
     assert native._init(None) == 6 and native._step(None, None, None, None, None) == 6

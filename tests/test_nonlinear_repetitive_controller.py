@@ -4,7 +4,7 @@ exactly one period, and bad input leaves the state untouched."""
 import numpy as np
 import pytest
 
-from symrep.control.nonlinear_repetitive.controller import RepetitiveController
+from symrep.control.nonlinear_repetitive.controller import NonlinearRepetitiveController
 from symrep.errors import DomainError
 from symrep.models import load_model
 
@@ -15,7 +15,7 @@ def model():
 
 
 def test_robust_branch_holds_the_memory_and_literal_stores_it(model):
-    held, literal = RepetitiveController(model), RepetitiveController(model, memory="literal")
+    held, literal = NonlinearRepetitiveController(model), NonlinearRepetitiveController(model, memory="literal")
     x, xd = [1.0, 0.0], [0.0, 0.0]                    # z = 5 >= eps: robust branch
     u_held, info = held.step(x, xd)
     u_literal, _ = literal.step(x, xd)
@@ -25,7 +25,7 @@ def test_robust_branch_holds_the_memory_and_literal_stores_it(model):
 
 
 def test_learning_input_is_replayed_exactly_one_period_later(model):
-    ctl = RepetitiveController(model)
+    ctl = NonlinearRepetitiveController(model)
     N = model.buffer_length
     x, xd = [0.01, 0.0], [0.0, 0.0]                   # z = 0.05 < eps: learning
     _, first = ctl.step(x, xd)
@@ -38,7 +38,7 @@ def test_learning_input_is_replayed_exactly_one_period_later(model):
 
 
 def test_nonfinite_input_raises_and_leaves_the_state_untouched(model):
-    ctl = RepetitiveController(model)
+    ctl = NonlinearRepetitiveController(model)
     ctl.step([0.01, 0.0], [0.0, 0.0])
     buffer, head = ctl.buffer.copy(), ctl.head
     for bad in (np.nan, np.inf):
@@ -46,4 +46,4 @@ def test_nonfinite_input_raises_and_leaves_the_state_untouched(model):
             ctl.step([bad, 0.0], [0.0, 0.0])
     assert ctl.head == head and np.array_equal(ctl.buffer, buffer)
     with pytest.raises(ValueError, match="memory"):
-        RepetitiveController(model, memory="sometimes")
+        NonlinearRepetitiveController(model, memory="sometimes")

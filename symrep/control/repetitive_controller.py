@@ -16,7 +16,7 @@ import math
 from symrep.errors import DomainError
 
 
-class RepetitiveController:
+class DiscreteRepetitiveController:
     """One axis: ``u_r = step(e)`` once per sample.
 
     Parameters

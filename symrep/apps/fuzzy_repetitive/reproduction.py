@@ -13,9 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
+from symrep.simulation.params import Param, parse_params
 from symrep.simulation.progress import no_progress
 from symrep.runtime.native import GENERATED, NativeFunction
-from symrep.control.repetitive_controller import RepetitiveController
+from symrep.control.repetitive_controller import DiscreteRepetitiveController
 from symrep.apps.fuzzy_repetitive.design import PERIOD, SAMPLE_TIME, controller_designs
 from symrep.errors import SymrepError
 from symrep.apps.fuzzy_repetitive.native import (CONTROLLER, builtin_config, check, library, pointer,
@@ -34,8 +35,16 @@ PAPER = {  # Section IV, SPEC.md table: convergence time per axis (s), final k_r
 # velocity reversals; 640 (h = 62.5 us) is where halving the step changes the per-period error
 # envelope by < 1 % (measured by the step-halving check of every run).
 NUMPY_PERIODS = 2   # the NumPy baseline runs the first periods of each case; its time is scaled
-DEFAULTS = {"periods": 25, "substeps": 640, "gf_perturbed": "printed", "sil": 1, "numpy_baseline": 0,
-            "halving_check": 1}
+PARAMS = (
+    Param("periods", "int", 25, 3, 200, doc="repetition periods of 4 s per case"),
+    Param("substeps", "int", 640, 1, 1000, doc="RK4 steps per 40 ms sample"),
+    Param("gf_perturbed", "choice", "printed", choices=("printed", "consistent"),
+          doc="(27) as printed (b0 = 0.6118) or corrected (0.6188)"),
+    Param("sil", "int", 1, 0, 1, doc="also drive the C loop with the Python controller"),
+    Param("numpy_baseline", "int", 0, 0, 1, doc="time the NumPy loop (speed baseline)"),
+    Param("halving_check", "int", 1, 0, 1, doc="rerun one case at half the step"),
+)
+DEFAULTS = {p.key: p.default for p in PARAMS}
 
 
 def initial_state():
@@ -98,7 +107,7 @@ def run_native(gf, tuning, periods, substeps, generated_dir=GENERATED, gf_pertur
 def python_controllers(gf, tuning, gf_perturbed="printed"):
     """Two pure-Python controllers (one per axis) for a case."""
     design, tuner = controller_designs(gf_perturbed)[(gf, tuning)]
-    return [RepetitiveController(design, tuner) for _ in range(2)]
+    return [DiscreteRepetitiveController(design, tuner) for _ in range(2)]
 
 
 def run_python_controller(gf, tuning, periods, substeps, generated_dir=GENERATED,
@@ -172,26 +181,7 @@ def case_summary(gf, tuning, result):
 
 
 def _params(params):
-    values = dict(DEFAULTS)
-    for key, text in (params or {}).items():
-        if key not in DEFAULTS:
-            raise SymrepError(f"--param {key}: unknown; one of {sorted(DEFAULTS)}")
-        if key == "gf_perturbed":
-            if text not in ("printed", "consistent"):
-                raise SymrepError(f"--param gf_perturbed: must be printed or consistent (got {text!r})")
-            values[key] = text
-            continue
-        try:
-            number = int(text)
-        except ValueError:
-            number = None
-        limits = {"periods": (3, 200), "substeps": (1, 1000), "sil": (0, 1), "numpy_baseline": (0, 1),
-                  "halving_check": (0, 1)}[key]
-        if number is None or not limits[0] <= number <= limits[1]:
-            raise SymrepError(f"--param {key}: must be an integer in [{limits[0]}, {limits[1]}] "
-                              f"(got {text!r})")
-        values[key] = number
-    return values
+    return parse_params(PARAMS, params or {}, "simulate fuzzy-repetitive")
 
 
 def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_progress):

@@ -1,7 +1,7 @@
 """Emission unit of the fuzzy repetitive controller (Kim, Kim & Ahn): the reference (21) and the
-computed-torque law (11), (15) as stateless functions, the repetitive controller with its fuzzy tuner (``templates/c/repetitive_controller.*``)
-and the software-in-the-loop simulation loop (``templates/c/repetitive_simulation.*``) that drives
-the generated SCARA plant with it.
+computed-torque law (11), (15) as stateless functions, the repetitive controller with its fuzzy
+tuner (``templates/c/repetitive_controller.*``) and the software-in-the-loop simulation loop
+(``templates/c/repetitive_simulation.*``) that drives the generated SCARA plant with it.
 
 C symbols: ``fuzzy_repetitive_reference``, ``fuzzy_repetitive_computed_torque`` (``c/fuzzy_repetitive.h``),
 ``fuzzy_repetitive_*`` (controller, and the const configurations ``fuzzy_repetitive_<gf>_<tuning>``
@@ -10,9 +10,10 @@ of Section IV; ``c/fuzzy_repetitive_controller.h``), ``fuzzy_repetitive_simulati
 """
 
 import sympy as sp
-from sympy.printing.c import C99CodePrinter
 
 from symrep import __version__
+from symrep.codegen.c_literal import c_number
+from symrep.codegen.c_struct import CStruct, Dim, Field
 from symrep.codegen.function_spec import FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
@@ -27,12 +28,74 @@ NAME = "fuzzy_repetitive"
 RC, SIM = NAME, f"{NAME}_simulation"
 RC_HEADER, SIM_HEADER = f"{NAME}_controller", SIM
 LIMITS = {"max_period": 512, "max_nq": 4, "max_gf": 8, "max_points": 1001}
-_printer = C99CodePrinter()
+AXES = 2
 
 
-def c_number(value):
-    """A double as a C99 literal with 17 significant digits (round-trips exactly)."""
-    return _printer.doprint(sp.Float(float(value), 17))
+def controller_structs():
+    """The controller's configuration and per-axis state, declared once (header, manifest, ctypes)."""
+    m = RC.upper()
+    gf, nq = Dim(f"{m}_MAX_GF", LIMITS["max_gf"]), LIMITS["max_nq"]
+    taps = Dim(f"2 * {m}_MAX_NQ + 1", 2 * nq + 1)
+    ring = Dim(f"{m}_RING", LIMITS["max_period"] + nq + 1)
+    config = CStruct(f"{RC}_config", (
+        Field("gf_num", "double", (gf,), "G_f numerator, ascending powers of z^-1"),
+        Field("gf_num_len", "int", (), "1 .. MAX_GF"),
+        Field("gf_den", "double", (gf,), "G_f denominator, ascending powers of z^-1, gf_den[0] = 1"),
+        Field("gf_den_len", "int", (), "1 .. MAX_GF"),
+        Field("period", "int", (), "N, samples per period: N2 + nq <= N <= MAX_PERIOD"),
+        Field("preview", "int", (), "N2 >= 0"),
+        Field("nq", "int", (), "q-filter half length, 0 .. MAX_NQ"),
+        Field("q", "double", (taps,), "q_{-nq} .. q_{nq} (first 2 nq + 1 used)"),
+        Field("kr", "double", (), "initial gain k_r(0), kr_min <= kr <= kr_max"),
+        Field("kr_min", "double", (), "lower end of the clamp interval inside the admissible range, >= 0"),
+        Field("kr_max", "double", (), "upper end of the clamp interval, >= kr_min"),
+        Field("tuning", "int", (), "0: fixed gain, 1: fuzzy tuner"),
+        Field("e_sets", "double", (6, 3), "E triangles"),
+        Field("de_sets", "double", (5, 3), "dE triangles"),
+        Field("out_sets", "double", (11, 3), "output triangles on the universe"),
+        Field("rules", "int", (5, 6), "Table 1: output-set index per (dE row, E column)"),
+        Field("universe_lo", "double", (), "output universe, lo < hi"),
+        Field("universe_hi", "double", (), "output universe upper end"),
+        Field("universe_points", "int", (), "2 .. MAX_POINTS samples for the centroid"),
+        Field("base", "double", (), "factor = base^u, > 1"),
+        Field("e_ref", "double", (), "normalisation of E (<= 0: see above)"),
+        Field("de_ref", "double", (), "normalisation of dE (<= 0: see above)"),
+    ))
+    state = CStruct(f"{RC}_state", (
+        Field("cfg", config.name, (), "validated copy of the configuration"),
+        Field("ur_ring", "double", (ring,), "u_r history, slot k mod (N + nq + 1)"),
+        Field("f_ring", "double", (ring,), "f = G_f e history, same slots"),
+        Field("e_past", "double", (gf,), "e(k-1), e(k-2), ..."),
+        Field("f_past", "double", (gf,), "f(k-1), f(k-2), ..."),
+        Field("length", "int", (), "N + nq + 1"),
+        Field("pos", "int", (), "slot of the current sample"),
+        Field("in_period", "int", (), "samples seen in the current period"),
+        Field("periods", "long", (), "completed periods"),
+        Field("kr", "double", (), "gain in use"),
+        Field("e_max", "double", (), "max |e| this period"),
+        Field("e_max_previous", "double", (), "max |e| last period"),
+        Field("e_first", "double", (), "max |e| of the first period"),
+    ))
+    return config, state
+
+
+def simulation_structs(state):
+    """The simulation loop's configuration and the context of its controller adapter."""
+    axes = Dim(f"{SIM.upper()}_AXES", AXES)
+    config = CStruct(f"{SIM}_config", (
+        Field("dt", "double", (), "controller sample period, s (> 0)"),
+        Field("substeps", "int", (), "RK4 steps per sample (>= 1)"),
+        Field("samples", "long", (), "controller samples to simulate (>= 1)"),
+        Field("mu_hat", "double", (4,), "inertia estimate of (11), kg m^2, row-major 2x2"),
+        Field("q0", "double", (2,), "initial angles, rad"),
+        Field("v0", "double", (2,), "initial velocities, rad/s"),
+    ))
+    context = CStruct(f"{SIM}_rc_context", (
+        Field("axis", state.name, (axes,), "one controller state per axis, initialised by the caller"),
+        Field("gain_log", "double *", (), "[2*samples] or NULL"),
+        Field("count", "long", (axes,), "samples stepped per axis (set to 0 before a run)"),
+    ))
+    return config, context
 
 
 def reference_function():
@@ -71,7 +134,7 @@ def config_context(design, tuner):
     """Template data of one const controller configuration (numbers as C literals)."""
     tuner_data = tuner or FuzzyTuner()
     lo, hi, points = tuner_data.universe
-    pad = lambda values, n: [c_number(x) for x in values] + ["0.0"] * (n - len(values))  # noqa: E731
+    pad = lambda values, n: [c_number(x) for x in values] + [c_number(0.0)] * (n - len(values))  # noqa: E731
     nq = len(design.q) // 2
     return {
         "gf_num": pad(design.gf_num, LIMITS["max_gf"])[:max(len(design.gf_num), 1)],
@@ -110,9 +173,12 @@ def _designs():
 def controller_files(origin, model):
     """The controller and simulation-loop files rendered from their templates."""
     common = {"origin": origin, "version": __version__, "op_count": None, **LIMITS}
-    rc = {"prefix": RC, "macro": RC.upper(), "guard": f"SYMREP_{RC_HEADER.upper()}_H",
+    config, state = controller_structs()
+    sim_config, context = simulation_structs(state)
+    rc = {"config": config, "state": state, "prefix": RC, "macro": RC.upper(), "guard": f"SYMREP_{RC_HEADER.upper()}_H",
           "header": f"{RC_HEADER}.h", "designs": _designs(), **common}
-    sim = {"prefix": SIM, "macro": SIM.upper(), "guard": f"SYMREP_{SIM_HEADER.upper()}_H",
+    sim = {"config": sim_config, "context": context, "prefix": SIM, "macro": SIM.upper(),
+           "guard": f"SYMREP_{SIM_HEADER.upper()}_H",
            "header": f"{SIM_HEADER}.h", "model": model.name, "model_header": f"{model.name}.h",
            "unit_header": f"{NAME}.h", "controller_header": f"{RC_HEADER}.h", "controller_prefix": RC,
            "forward": f"{model.name}_forward_dynamics", "torque": f"{NAME}_computed_torque",
@@ -128,6 +194,9 @@ def controller_files(origin, model):
 def build_unit(model_ref):
     """The fuzzy repetitive unit, driving the serial-chain model ``model_ref`` (the SCARA)."""
     model = load_model(model_ref)
+    config, state = controller_structs()
+    sim_config, context = simulation_structs(state)
+    structs = [s.manifest() for s in (config, state, sim_config, context)]
     origin = f"fuzzy repetitive design (symrep/apps/fuzzy_repetitive/design.py) on {origin_of(model)}"
     return EmitUnit(
         name=NAME, model=NAME, origin=origin,
@@ -139,7 +208,10 @@ def build_unit(model_ref):
             "controller": {"header": f"c/{RC_HEADER}.h", "source": f"c/{RC_HEADER}.c",
                            "state_struct": f"{RC}_state", "config_struct": f"{RC}_config",
                            "functions": [f"{RC}_init", f"{RC}_reset", f"{RC}_step", f"{RC}_gain"],
-                           "configs": [f"{RC}_{name}" for name, _ in _designs()], **LIMITS},
+                           "configs": [f"{RC}_{name}" for name, _ in _designs()],
+                           "state_layout": state.layout(), "structs": structs,
+                           "sizes": {config.name: f"{config.name}_size", state.name: f"{state.name}_size",
+                                     context.name: f"{context.name}_size"}, **LIMITS},
             "simulation": {"header": f"c/{SIM_HEADER}.h", "source": f"c/{SIM_HEADER}.c",
                            "functions": [f"{SIM}_run", f"{SIM}_rc_controller"],
                            "plant": f"{model.name}_forward_dynamics"},

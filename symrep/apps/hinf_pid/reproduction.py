@@ -21,95 +21,35 @@ from symrep.simulation.progress import no_progress
 from symrep.runtime.native import GENERATED, build_library
 from symrep.apps.hinf_pid import tuning
 from symrep.control.hinf_pid.law import PidGains
-from symrep.errors import SymrepError
 from symrep.apps.hinf_pid.loop import closed_loop, make_controller
 from symrep.apps.hinf_pid.plants import PLANTS, make_plant, start_inertia
+from symrep.simulation.params import Param, parse_params as parse_declared
 from symrep.simulation.sweep import run_sweep
 
-PARAMS = {
-    "plant": f"one of {sorted(PLANTS)} (default motion_simulator)",
-    "dt": "controller sample time in s, in [1e-5, 1e-2] (default 1e-3)",
-    "substeps": "RK4 plant steps per sample, integer in [1, 100] (default 1)",
-    "duration": "run length in s, in [0.1, 600] (default: the plant's reference)",
-    "controller": "c (generated, default) or python (the reference law)",
-    "units": "deg (default) or rad, for x_norm, e_inf and the plots",
-    "scheduler": "Dask scheduler address tcp://HOST:PORT, or serial (default: a local cluster)",
-    "workers": "local cluster workers, integer in [1, 2] (default 2)",
-    "table1_k": "comma-separated k values > 0 (default 2,20,80)",
-    "table1_gamma": "comma-separated gamma values > 0 (default 0.28,0.14,0.07)",
-    "table2_gains": "comma-separated KP/KI pairs (default 30/120,45/180,60/240)",
-    "table2_k": "k of Table 2, > 0 (default 80)",
-    "table2_gamma": "gamma of Table 2, > 0 (default 0.07)",
-    "generated_dir": "generated tree with the hinf_pid unit (default generated/)",
-}
+PARAMS = (
+    Param("plant", "choice", "motion_simulator", choices=tuple(sorted(PLANTS)), doc="the plant"),
+    Param("dt", "float", 1e-3, 1e-5, 1e-2, doc="controller sample time, s"),
+    Param("substeps", "int", 1, 1, 100, doc="RK4 plant steps per sample"),
+    Param("duration", "float", None, 0.1, 600.0, doc="run length, s (default: the plant's reference)"),
+    Param("controller", "choice", "c", choices=("c", "python"),
+          doc="c (generated) or python (the reference law)"),
+    Param("units", "choice", "deg", choices=("deg", "rad"), doc="for x_norm, e_inf and the plots"),
+    Param("scheduler", "text", None,
+          doc="Dask scheduler address tcp://HOST:PORT, or serial (default: a local cluster)"),
+    Param("workers", "int", 2, 1, 2, doc="local cluster workers"),
+    Param("table1_k", "floats", tuning.TABLE1_K, positive=True, doc="k values of Table 1"),
+    Param("table1_gamma", "floats", tuning.TABLE1_GAMMA, positive=True, doc="gamma values of Table 1"),
+    Param("table2_gains", "pairs", tuning.TABLE2_GAINS, positive=True, doc="KP/KI pairs of Table 2"),
+    Param("table2_k", "float", tuning.TABLE2_K, positive=True, doc="k of Table 2"),
+    Param("table2_gamma", "float", tuning.TABLE2_GAMMA, positive=True, doc="gamma of Table 2"),
+    Param("generated_dir", "text", str(GENERATED), doc="generated tree with the hinf_pid unit"),
+)
 SAMPLES_KEPT = 1500      # time-series points returned per run (for the plots)
-
-
-def _number(params, key, default, low, high, cast=float):
-    if key not in params:
-        return default
-    try:
-        value = cast(params[key])
-    except ValueError:
-        value = None
-    if value is None or not (low <= value <= high):
-        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {params[key]!r})")
-    return value
-
-
-def _floats(params, key, default):
-    if key not in params:
-        return default
-    try:
-        values = tuple(float(v) for v in params[key].split(","))
-    except ValueError:
-        values = ()
-    if not values or not all(np.isfinite(v) and v > 0 for v in values):
-        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {params[key]!r})")
-    return values
-
-
-def _pairs(params, key, default):
-    if key not in params:
-        return default
-    try:
-        pairs = tuple(tuple(float(x) for x in item.split("/")) for item in params[key].split(","))
-    except ValueError:
-        pairs = ()
-    if not pairs or not all(len(p) == 2 and all(np.isfinite(x) and x > 0 for x in p) for p in pairs):
-        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {params[key]!r})")
-    return pairs
-
-
-def _choice(params, key, default, options):
-    value = params.get(key, default)
-    if value not in options:
-        raise SymrepError(f"simulate hinf-pid: --param {key}: {PARAMS[key]} (got {value!r})")
-    return value
 
 
 def parse_params(params):
     """Validated settings from the ``--param`` strings (errors name the key and its range)."""
-    unknown = sorted(set(params) - set(PARAMS))
-    if unknown:
-        raise SymrepError(f"simulate hinf-pid: unknown --param {unknown}; known: {sorted(PARAMS)}")
-    settings = {
-        "plant": _choice(params, "plant", "motion_simulator", PLANTS),
-        "dt": _number(params, "dt", 1e-3, 1e-5, 1e-2),
-        "substeps": _number(params, "substeps", 1, 1, 100, int),
-        "duration": _number(params, "duration", None, 0.1, 600.0),
-        "controller": _choice(params, "controller", "c", ("c", "python")),
-        "units": _choice(params, "units", "deg", ("deg", "rad")),
-        "scheduler": params.get("scheduler"),
-        "workers": _number(params, "workers", 2, 1, 2, int),
-        "table1_k": _floats(params, "table1_k", tuning.TABLE1_K),
-        "table1_gamma": _floats(params, "table1_gamma", tuning.TABLE1_GAMMA),
-        "table2_gains": _pairs(params, "table2_gains", tuning.TABLE2_GAINS),
-        "table2_k": _floats(params, "table2_k", (tuning.TABLE2_K,))[0],
-        "table2_gamma": _floats(params, "table2_gamma", (tuning.TABLE2_GAMMA,))[0],
-        "generated_dir": params.get("generated_dir", str(GENERATED)),
-    }
-    return settings
+    return parse_declared(PARAMS, params, "simulate hinf-pid")
 
 
 def tasks(settings):

@@ -12,6 +12,7 @@
 import sympy as sp
 
 from symrep import __version__
+from symrep.codegen.c_struct import CStruct, Dim, Field
 from symrep.codegen.function_spec import FunctionSpec, Port
 from symrep.codegen.status import BY_NAME
 from symrep.codegen.templates import render
@@ -58,10 +59,24 @@ def torque_spec(n=JOINTS):
         (Port("tau", real(tau), "N m", "joint torques, unsaturated"),))
 
 
+def state_struct(n=JOINTS):
+    """The caller-owned controller state, declared once (header, manifest, ctypes mirror)."""
+    joints = Dim(f"{NAME.upper()}_JOINTS", n)
+    return CStruct(f"{NAME}_state", (
+        Field("k", "double", (joints,), "diagonal of K, N m s/rad, > 0"),
+        Field("kp", "double", (joints,), "diagonal of K_P, 1/s, > 0"),
+        Field("ki", "double", (joints,), "diagonal of K_I, 1/s^2, > 0, kp^2 > 2 ki"),
+        Field("gamma", "double", (), "L2 gain, sqrt(rad/(N m s)), > 0"),
+        Field("tau_max", "double", (joints,), "torque limits, N m, > 0 (unused when saturate == 0)"),
+        Field("saturate", "int", (), "1: clamp tau to +-tau_max with anti-windup; 0: no limits"),
+        Field("z", "double", (joints,), "integral of e, rad s"),
+    ))
+
+
 def controller_files(n=JOINTS):
     """``{"c/hinf_pid_controller.h": ..., "c/hinf_pid_controller.c": ...}`` from the templates."""
     prefix = NAME
-    context = {
+    context = {"state": state_struct(n),
         "prefix": prefix, "macro": prefix.upper(), "joints": n, "law_header": f"{NAME}.h",
         "header": f"{prefix}_controller.h", "guard": f"SYMREP_{prefix.upper()}_CONTROLLER_H",
         "torque": f"{NAME}_torque", "origin": ORIGIN, "version": __version__, "op_count": None,
@@ -75,12 +90,9 @@ def controller_files(n=JOINTS):
     }
 
 
-STATE_LAYOUT = ["double k[JOINTS]", "double kp[JOINTS]", "double ki[JOINTS]", "double gamma",
-                "double tau_max[JOINTS]", "int saturate", "double z[JOINTS]"]
-
-
 def build_unit():
     """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters)."""
+    state = state_struct()
     return EmitUnit(
         name=NAME, model="hinf_pid", origin=ORIGIN,
         description="Inverse-optimal H-infinity PID (35) of Hong (2007); gains are arguments.",
@@ -88,8 +100,9 @@ def build_unit():
         extra_files=controller_files(),
         extra_manifest={"controller": {
             "header": f"c/{NAME}_controller.h", "source": f"c/{NAME}_controller.c",
-            "state_struct": f"{NAME}_state", "joints": JOINTS,
+            "state_struct": state.name, "joints": JOINTS,
             "functions": [f"{NAME}_init", f"{NAME}_reset", f"{NAME}_step"],
-            "state_layout": [entry.replace("JOINTS", str(JOINTS)) for entry in STATE_LAYOUT],
+            "state_layout": state.layout(), "structs": [state.manifest()],
+            "sizes": {state.name: f"{state.name}_size"},
         }},
     )

@@ -19,8 +19,9 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
+from symrep.simulation.params import Param, parse_params
 from symrep.simulation.progress import no_progress
-from symrep.control.nonlinear_repetitive.controller import RepetitiveController, classic_switching
+from symrep.control.nonlinear_repetitive.controller import NonlinearRepetitiveController, classic_switching
 from symrep.simulation.nonlinear_class_plant import Plant
 from symrep.errors import SymrepError
 from symrep.models import load_model
@@ -28,28 +29,19 @@ from symrep.control.nonlinear_repetitive.law import reference_input
 from symrep.simulation.nonlinear_class_loop import run_closed_loop
 
 DEFAULT_MODEL = "pendulum"
-PARAMS = {"model": "shipped model name or TOML path of kind nonlinear_class",
-          "periods": "integer number of periods in [2, 1000]"}
+PARAMS = (
+    Param("model", "text", DEFAULT_MODEL, doc="shipped model name or TOML path of kind nonlinear_class"),
+    Param("periods", "int", None, 2, 1000, doc="number of periods (default: the model's)"),
+)
 
 
 def _parse_params(params):
-    unknown = sorted(set(params) - set(PARAMS))
-    if unknown:
-        raise SymrepError(f"simulate nonlinear-repetitive: unknown --param {unknown}; known: {PARAMS}")
-    model = load_model(params.get("model", DEFAULT_MODEL))
+    where = "simulate nonlinear-repetitive"
+    values = parse_params(PARAMS, params, where)
+    model = load_model(values["model"])
     if model.kind != "nonlinear_class":
-        raise SymrepError("simulate nonlinear-repetitive: --param model must be of kind nonlinear_class "
-                          f"(got {model.kind})")
-    periods = model.periods
-    if "periods" in params:
-        try:
-            periods = int(params["periods"])
-        except ValueError:
-            periods = -1
-        if not 2 <= periods <= 1000:
-            raise SymrepError(f"simulate nonlinear-repetitive: --param periods {PARAMS['periods']} "
-                              f"(got {params['periods']!r})")
-    return model, periods
+        raise SymrepError(f"{where}: --param model must be of kind nonlinear_class (got {model.kind})")
+    return model, model.periods if values["periods"] is None else values["periods"]
 
 
 def theorem_figures(model):
@@ -156,9 +148,9 @@ def _tables(result):
 def _runs(model, periods, advance):
     """(paper, classic, literal-memory) trajectories."""
     controllers = {
-        "paper": RepetitiveController(model),
-        "classic": RepetitiveController(model, classic_switching(model, model.k_switch)),
-        "literal": RepetitiveController(model, memory="literal"),
+        "paper": NonlinearRepetitiveController(model),
+        "classic": NonlinearRepetitiveController(model, classic_switching(model, model.k_switch)),
+        "literal": NonlinearRepetitiveController(model, memory="literal"),
     }
     return {name: run_closed_loop(model, ctl, periods, progress=lambda label, n=name: advance(f"{n} {label}"))
             for name, ctl in controllers.items()}

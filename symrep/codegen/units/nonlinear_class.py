@@ -10,6 +10,7 @@ import sympy as sp
 
 from symrep import __version__
 from symrep.codegen.c_backend import lower
+from symrep.codegen.c_struct import CStruct, Dim, Field
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
@@ -73,6 +74,16 @@ def control_terms_function(model):
          Port("u_robust", sp.Matrix([law.u_robust]), "model input unit", "u_i, robust branch")))
 
 
+def state_struct(model):
+    """The caller-owned state of the controller (7), declared once (header, manifest, ctypes)."""
+    prefix = f"{model.name}_controller"
+    buffer = Dim(f"{prefix.upper()}_BUFFER", model.buffer_length)
+    return CStruct(f"{prefix}_state", (
+        Field("memory", "double", (buffer,), "learning memory u_i(t - T), one period, model input unit"),
+        Field("head", "int", (), "slot of the current sample, 0 <= head < BUFFER"),
+    ))
+
+
 def controller_files(model, terms_spec, origin):
     """``{"c/<model>_controller.h": ..., "c/<model>_controller.c": ...}`` from the templates."""
     lowered = lower(terms_spec)
@@ -80,10 +91,9 @@ def controller_files(model, terms_spec, origin):
     context = {
         "prefix": prefix, "guard": f"SYMREP_{prefix.upper()}_H", "header": f"{prefix}.h",
         "macro": prefix.upper(), "n": model.n, "buffer_length": model.buffer_length,
-        "period": repr(model.period), "rate_hz": repr(model.rate_hz),
-        "eps": repr(float(control_law(model).eps)), "terms": lowered,
-        "constants": sorted((k, repr(v)) for k, v in model.constants.items()),
-        "kbar": [repr(k) for k in model.kbar], "model": model,
+        "period": model.period, "rate_hz": model.rate_hz, "state": state_struct(model),
+        "eps": float(control_law(model).eps), "terms": lowered,
+        "constants": sorted(model.constants.items()), "kbar": list(model.kbar), "model": model,
         "origin": origin, "version": __version__, "op_count": lowered.op_count,
     }
     return {
@@ -98,6 +108,7 @@ def build_unit(model_ref):
     origin = origin_of(model)
     terms = control_terms_function(model)
     prefix = f"{model.name}_controller"
+    state = state_struct(model)
     return EmitUnit(
         name=model.name, model=model.name, origin=origin, description=model.description,
         functions=plant_functions(model) + [reference_function(model), terms],
@@ -105,9 +116,10 @@ def build_unit(model_ref):
                     "period": model.period, "rate_hz": model.rate_hz},
         extra_files=controller_files(model, terms, origin),
         extra_manifest={"controller": {
-            "header": f"c/{prefix}.h", "source": f"c/{prefix}.c", "state_struct": f"{prefix}_state",
+            "header": f"c/{prefix}.h", "source": f"c/{prefix}.c", "state_struct": state.name,
             "functions": [f"{prefix}_init", f"{prefix}_reset", f"{prefix}_step"],
             "buffer_length": model.buffer_length, "order": model.n,
-            "state_layout": [f"double memory[{model.buffer_length}]", "int head"],
+            "state_layout": state.layout(), "structs": [state.manifest()],
+            "sizes": {state.name: f"{state.name}_size"},
         }},
     )

@@ -50,7 +50,7 @@ def _numeric(law, expressions):
     return sp.lambdify(args, expressions, modules="math", cse=True)
 
 
-class RepetitiveController:
+class NonlinearRepetitiveController:
     """Discrete-time controller (7) with a one-period delay buffer of the learning input.
 
     Parameters
