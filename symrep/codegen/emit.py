@@ -1,35 +1,23 @@
 """Render emission units into the generated tree: C files, CasADi files, Makefile, manifest."""
 
 from symrep import __version__
-from symrep.codegen.c_backend import lower
-from symrep.codegen.casadi_backend import casadi_function, serialized
+from symrep.codegen.backend import BACKENDS, C, banner_context
 from symrep.codegen.manifest import manifest_text
 from symrep.codegen.status import STATUSES
 from symrep.codegen.templates import render
 
-
-def banner_context(filename, origin, op_count=None):
-    """Template variables of templates/c/banner.jinja for one generated file."""
-    return {"filename": filename, "origin": origin, "version": __version__, "op_count": op_count}
+__all__ = ["banner_context", "render_tree", "render_unit"]
 
 
 def render_unit(unit):
-    """``({relative path: content}, [LoweredFunction])`` for one :class:`EmitUnit`."""
-    lowered = [lower(spec) for spec in unit.functions]
-    total_ops = sum(f.op_count for f in lowered)
-    header = f"{unit.name}.h"
-    context = {
-        "unit": unit, "functions": lowered, "header": header,
-        "guard": f"SYMREP_{unit.name.upper()}_H",
-        "parameters": sorted((k, repr(v)) for k, v in unit.parameters.items()),
-    }
-    files = {
-        f"c/{header}": render("c/unit.h.jinja", **context, **banner_context(header, unit.origin, total_ops)),
-        f"c/{unit.name}.c": render("c/unit.c.jinja", **context,
-                                   **banner_context(f"{unit.name}.c", unit.origin, total_ops)),
-    }
-    for spec in unit.functions:
-        files[f"casadi/{spec.name}.casadi"] = serialized(casadi_function(spec))
+    """``({relative path: content}, [LoweredFunction])`` for one :class:`EmitUnit`: every backend's
+    files, then the unit's own ``extra_files``."""
+    files, lowered = {}, []
+    for backend in BACKENDS:
+        rendered = backend.render_unit(unit)
+        files.update(rendered.files)
+        if backend is C:
+            lowered = rendered.functions
     files.update(unit.extra_files)
     return files, lowered
 

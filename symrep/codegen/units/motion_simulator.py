@@ -10,7 +10,7 @@ import casadi as ca
 import sympy as sp
 
 from symrep.codegen.casadi_backend import casadi_function, serialized
-from symrep.codegen.emit import banner_context
+from symrep.codegen.backend import banner_context
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
