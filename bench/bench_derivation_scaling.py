@@ -31,7 +31,8 @@ from symrep.codegen.function_spec import FunctionSpec, Port  # noqa: E402
 from symrep.mechanics.lagrangian import lagrangian_dynamics  # noqa: E402
 from symrep.mechanics.rnea import rnea  # noqa: E402
 from symrep.mechanics.serial_chain import kinetic_energy, potential_energy, symbolic_serial_chain  # noqa: E402
-from symrep.models.serial_chain import Friction, Link, RevoluteJoint, SerialChain  # noqa: E402
+from symrep.models.friction import Friction  # noqa: E402
+from symrep.models.serial_chain import Link, RevoluteJoint, SerialChain  # noqa: E402
 
 OUT = Path(__file__).resolve().parent.parent / "out" / "bench"
 AXES = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (1.0, 0.0, 0.0))

@@ -9,14 +9,7 @@ from dataclasses import dataclass
 
 from symrep.errors import ModelError
 from symrep.models import fields
-
-
-@dataclass(frozen=True)
-class Friction:
-    """Joint friction ``tau_f = coulomb * sign(v) + viscous * v`` (N m, N m s/rad)."""
-
-    coulomb: float
-    viscous: float
+from symrep.models.friction import Friction
 
 
 @dataclass(frozen=True)

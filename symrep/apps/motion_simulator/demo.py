@@ -22,7 +22,8 @@ def demo_rows(progress=no_progress):
     fd = NativeFunction("motion_simulator_forward_dynamics")
     round_trip, versus_pinocchio = 0.0, 0.0
     for _ in range(20):
-        pose = rng.uniform(*model.roll_range, 2)
+        # roll from the roll range, pitch from the pitch range (the two differ in general)
+        pose = np.array([rng.uniform(*model.roll_range), rng.uniform(*model.pitch_range)])
         q = inverse_kinematics(model, *pose).theta1
         round_trip = max(round_trip, float(np.max(np.abs(forward_kinematics(model, q) - pose))))
         v, tau = rng.uniform(-1.5, 1.5, 2), rng.uniform(-800, 800, 2)
