@@ -136,7 +136,8 @@ def main():
     records = []
     for t in native:
         name = t["name"]
-        records.append({"name": name, "native_ns": t["ns_per_call"], "speedup_vs_pinocchio": baseline / t["ns_per_call"],
+        records.append({"name": name, "native_ns": t["ns_per_call"],
+                        "speedup_vs_pinocchio": baseline / t["ns_per_call"],
                         "ops": ops[name], "python_ns": python[name], "python_via": via[name]})
         table.add_row(name, f"{t['ns_per_call']:.1f}", f"{baseline / t['ns_per_call']:.1f}x",
                       "-" if ops[name] is None else str(ops[name]), f"{python[name]:.0f}", via[name])

@@ -17,7 +17,8 @@ class Status:
 STATUSES = (
     Status("SYMREP_OK", 0, "success; outputs written"),
     Status("SYMREP_ERR_NONFINITE_INPUT", 1, "an input element is NaN or infinite; outputs untouched"),
-    Status("SYMREP_ERR_DOMAIN", 2, "input outside the function's valid domain (e.g. unreachable pose); outputs untouched"),
+    Status("SYMREP_ERR_DOMAIN", 2, "input outside the function's valid domain (e.g. unreachable pose); "
+           "outputs untouched"),
     Status("SYMREP_ERR_SINGULAR", 3, "singular configuration (a determinant or divisor at zero); outputs untouched"),
     Status("SYMREP_ERR_NONFINITE_OUTPUT", 4, "a result overflowed to NaN/Inf; outputs untouched"),
     Status("SYMREP_ERR_NOT_CONVERGED", 5, "an iterative solve did not converge; outputs untouched"),
