@@ -6,10 +6,21 @@ The core never imports an application; the list of applications is built by
 """
 
 from dataclasses import dataclass, field
+from importlib import import_module
 from typing import Callable
 
 from symrep.errors import SymrepError
 from symrep.kinds import emission_units, kind_of
+
+
+def lazy(module, name, *bound):
+    """A callable that imports ``module`` only when called and calls its ``name`` with ``bound``
+    arguments first: applications register their heavy code this way, so that listing them (and
+    ``symrep --help``) imports nothing of it."""
+    def call(*args, **kwargs):
+        return getattr(import_module(module), name)(*bound, *args, **kwargs)
+    call.__qualname__ = f"{module}.{name}"
+    return call
 
 
 @dataclass(frozen=True)

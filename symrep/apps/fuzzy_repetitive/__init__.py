@@ -11,31 +11,11 @@ the emitted controller and simulation loop (:mod:`.units`), the Section IV repro
 (``models/scara.toml``). Documentation: ``docs/apps/fuzzy_repetitive.md``.
 """
 
-from symrep.application import Application, DemoStep
+from symrep.application import Application, DemoStep, lazy
 
 CITATION = ("Sung-Hyun Kim, Do-Hyun Kim and Hyun-Sik Ahn, \"Design and Implementation of a Fuzzy "
             "Tuning Discrete-Time Repetitive Controller for a Direct Drive Robot\", Journal of the "
             "Institute of Electronics Engineers of Korea, paper 98-35S-3-9 (vol. 35-S, no. 3), 1998")
-
-
-def _obligations():
-    from symrep.apps.fuzzy_repetitive.obligations import obligations
-    return obligations()
-
-
-def _units():
-    from symrep.apps.fuzzy_repetitive.units import build_unit
-    return build_unit("scara")
-
-
-def _simulate(out_dir=None, params=None, **kwargs):
-    from symrep.apps.fuzzy_repetitive.reproduction import simulate
-    return simulate(out_dir=out_dir, params=params, **kwargs)
-
-
-def _demo(progress):
-    from symrep.apps.fuzzy_repetitive.reproduction import demo_rows
-    return demo_rows(progress)
 
 
 APPLICATION = Application(
@@ -46,10 +26,11 @@ APPLICATION = Application(
     models=("scara",),
     checked_models=("scara",),
     emitted_models=("scara",),
-    obligations=_obligations,
-    units=_units,
-    simulate=_simulate,
-    demo=(DemoStep("fuzzy repetitive: fuzzy-tuned repetitive control of the SCARA, four cases", _demo),),
+    obligations=lazy("symrep.apps.fuzzy_repetitive.obligations", "obligations"),
+    units=lazy("symrep.apps.fuzzy_repetitive.units", "build_unit", "scara"),
+    simulate=lazy("symrep.apps.fuzzy_repetitive.reproduction", "simulate"),
+    demo=(DemoStep("fuzzy repetitive: fuzzy-tuned repetitive control of the SCARA, four cases",
+                   lazy("symrep.apps.fuzzy_repetitive.reproduction", "demo_rows")),),
     aliases=("seed000",),
     renamed_from={
         "fuzzy_repetitive (unit, c/fuzzy_repetitive.{c,h})": "seed000 (c/seed000.{c,h})",

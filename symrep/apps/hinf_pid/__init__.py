@@ -11,31 +11,11 @@ reproduction (:mod:`.reproduction`, :mod:`.loop`, :mod:`.plants`, :mod:`.plots`)
 is :mod:`symrep.control.hinf_pid`. Documentation: ``docs/apps/hinf_pid.md``.
 """
 
-from symrep.application import Application, DemoStep
+from symrep.application import Application, DemoStep, lazy
 
 CITATION = ("Seong-Il Hong, \"Kinematics and Robust PID Trajectory Tracking Control of Parallel "
             "Motion Simulator\", Journal of the Korea Institute of Military Science and Technology, "
             "vol. 10, no. 3, September 2007")
-
-
-def _obligations():
-    from symrep.apps.hinf_pid.obligations import obligations
-    return obligations()
-
-
-def _units():
-    from symrep.apps.hinf_pid.units import build_unit
-    return build_unit()
-
-
-def _simulate(out_dir=None, params=None, **kwargs):
-    from symrep.apps.hinf_pid.reproduction import simulate
-    return simulate(out_dir=out_dir, params=params, **kwargs)
-
-
-def _demo(progress):
-    from symrep.apps.hinf_pid.reproduction import demo_rows
-    return demo_rows(progress)
 
 
 APPLICATION = Application(
@@ -43,10 +23,11 @@ APPLICATION = Application(
     title="H-infinity PID gain studies, Tables 1-2",
     citation=CITATION,
     docs="docs/apps/hinf_pid.md",
-    obligations=_obligations,
-    units=_units,
-    simulate=_simulate,
-    demo=(DemoStep("H-infinity PID: gain studies, Tables 1-2", _demo),),
+    obligations=lazy("symrep.apps.hinf_pid.obligations", "obligations"),
+    units=lazy("symrep.apps.hinf_pid.units", "build_unit"),
+    simulate=lazy("symrep.apps.hinf_pid.reproduction", "simulate"),
+    demo=(DemoStep("H-infinity PID: gain studies, Tables 1-2",
+                   lazy("symrep.apps.hinf_pid.reproduction", "demo_rows")),),
     aliases=("seed001",),
     renamed_from={
         "hinf_pid (model of the hinf_pid unit and of its obligations)": "seed001",

@@ -13,16 +13,11 @@ obligations and emission) is generic: :mod:`symrep.models.motion_simulator`,
 Documentation: ``docs/apps/motion_simulator.md``.
 """
 
-from symrep.application import Application, DemoStep
+from symrep.application import Application, DemoStep, lazy
 
 CITATION = ("Seong-Il Hong, \"Kinematics and Robust PID Trajectory Tracking Control of Parallel "
             "Motion Simulator\", Journal of the Korea Institute of Military Science and Technology, "
             "vol. 10, no. 3, September 2007")
-
-
-def _demo(progress):
-    from symrep.apps.motion_simulator.demo import demo_rows
-    return demo_rows(progress)
 
 
 APPLICATION = Application(
@@ -33,6 +28,7 @@ APPLICATION = Application(
     models=("motion_simulator", "motion_simulator_printed_c2"),
     checked_models=("motion_simulator",),
     emitted_models=("motion_simulator",),
-    demo=(DemoStep("motion simulator: IK/FK round trip, dynamics vs pinocchio", _demo),),
+    demo=(DemoStep("motion simulator: IK/FK round trip, dynamics vs pinocchio",
+                   lazy("symrep.apps.motion_simulator.demo", "demo_rows")),),
     renamed_from={"motion_simulator (model of three paper obligations)": "seed001"},
 )

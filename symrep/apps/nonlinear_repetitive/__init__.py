@@ -13,26 +13,11 @@ and its emission are generic: :mod:`symrep.models.nonlinear_class`,
 Documentation: ``docs/apps/nonlinear_repetitive.md``.
 """
 
-from symrep.application import Application, DemoStep
+from symrep.application import Application, DemoStep, lazy
 
 CITATION = ("Won G. Seo and J. S. Lee, \"Repetitive Control for a Class of Nonlinear Systems\", "
             "Pohang University of Science and Technology, Korean conference paper (venue and year "
             "not printed in the copy; it cites work of 1998)")
-
-
-def _obligations():
-    from symrep.apps.nonlinear_repetitive.obligations import obligations
-    return obligations()
-
-
-def _simulate(out_dir=None, params=None, **kwargs):
-    from symrep.apps.nonlinear_repetitive.reproduction import simulate
-    return simulate(out_dir=out_dir, params=params, **kwargs)
-
-
-def _demo(progress):
-    from symrep.apps.nonlinear_repetitive.reproduction import demo_rows
-    return demo_rows(progress)
 
 
 APPLICATION = Application(
@@ -43,9 +28,10 @@ APPLICATION = Application(
     models=("pendulum", "pendulum_violating"),
     checked_models=("pendulum",),
     emitted_models=("pendulum",),
-    obligations=_obligations,
-    simulate=_simulate,
-    demo=(DemoStep("nonlinear repetitive: repetitive control simulation vs classic switching", _demo),),
+    obligations=lazy("symrep.apps.nonlinear_repetitive.obligations", "obligations"),
+    simulate=lazy("symrep.apps.nonlinear_repetitive.reproduction", "simulate"),
+    demo=(DemoStep("nonlinear repetitive: repetitive control simulation vs classic switching",
+                   lazy("symrep.apps.nonlinear_repetitive.reproduction", "demo_rows")),),
     aliases=("seed002",),
     renamed_from={
         "nonlinear_repetitive (model of the Theorem 1 obligations)": "seed002",
