@@ -31,7 +31,7 @@ from rich.table import Table
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from symrep.codegen.native import GENERATED, NativeFunction, manifest  # noqa: E402
+from symrep.runtime.native import GENERATED, NativeFunction, manifest  # noqa: E402
 from symrep.models import load_model  # noqa: E402
 from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics  # noqa: E402
 
@@ -136,7 +136,8 @@ def main():
     records = []
     for t in native:
         name = t["name"]
-        records.append({"name": name, "native_ns": t["ns_per_call"], "speedup_vs_pinocchio": baseline / t["ns_per_call"],
+        records.append({"name": name, "native_ns": t["ns_per_call"],
+                        "speedup_vs_pinocchio": baseline / t["ns_per_call"],
                         "ops": ops[name], "python_ns": python[name], "python_via": via[name]})
         table.add_row(name, f"{t['ns_per_call']:.1f}", f"{baseline / t['ns_per_call']:.1f}x",
                       "-" if ops[name] is None else str(ops[name]), f"{python[name]:.0f}", via[name])

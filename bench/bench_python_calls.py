@@ -30,7 +30,7 @@ from rich.console import Console
 from rich.table import Table
 
 import symrep
-from symrep.codegen.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.models import load_model
 from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
 

@@ -12,7 +12,7 @@ import tempfile
 import time
 
 from symrep.codegen import fuzz_driver
-from symrep.codegen.native import GENERATED
+from symrep.runtime.native import GENERATED
 from symrep.codegen.status import STATUSES
 
 

@@ -1,11 +1,9 @@
 """symrep: derive, prove and emit the models and controllers of three published control designs.
 
-The package reads as the pipeline:
-
-``models`` (parameters as TOML data) -> ``mechanics`` / control derivations (SymPy)
--> ``proofs`` (exact symbolic obligations) -> ``codegen`` (CasADi and C backends)
--> ``generated/`` (the committed C library, CasADi functions and manifest)
--> ``runtime`` (the generated C called from Python).
+A generic core that knows no paper -- ``models`` (kinds, validation), ``algebra``, ``mechanics``,
+``kinematics``, ``control``, ``proofs``, ``codegen`` (CasADi and C backends), ``runtime`` (calling
+generated code), ``simulation`` -- and one package per paper under ``apps`` that registers itself
+through one :class:`symrep.application.Application` (see docs/architecture.md).
 
 The public API (docs/python_api.md) is imported lazily on first use, so ``import symrep`` is cheap:
 ``symrep.load``, ``symrep.derive``, ``symrep.check``, ``symrep.emit``, ``symrep.compile`` and
@@ -18,7 +16,7 @@ __version__ = "0.1.0"
 _LAZY = {
     "load": "symrep.api", "derive": "symrep.api", "check": "symrep.api", "emit": "symrep.api",
     "Derivation": "symrep.api", "compile": "symrep.runtime.compiled", "CompiledModel": "symrep.runtime.compiled",
-    "StatusError": "symrep.errors", "SymrepError": "symrep.errors", "ModelError": "symrep.errors",
+    "StatusError": "symrep.runtime.status_error", "SymrepError": "symrep.errors", "ModelError": "symrep.errors",
 }
 __all__ = sorted(_LAZY)
 

@@ -5,7 +5,6 @@ Every name here is re-exported lazily by :mod:`symrep` (``symrep.load``, ``symre
 """
 
 import fnmatch
-import importlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -82,12 +81,11 @@ def derive(model, numeric=False):
     >>> d.quantities["M(q)"].shape
     (2, 2)
     """
-    from symrep.cli.derive import DESCRIBERS
-    from symrep.codegen.model_units import model_reference
+    from symrep.kinds import kind_of, model_reference
 
     reference = model_reference(model)
     loaded = load_model(reference)
-    quantities, parameters = importlib.import_module(DESCRIBERS[loaded.kind]).describe(reference, numeric=numeric)
+    quantities, parameters = kind_of(reference).describe(reference, numeric=numeric)
     return Derivation(loaded.name, quantities, parameters)
 
 
@@ -113,11 +111,12 @@ def check(model=None, name=None):
     >>> [(r.name, r.status) for r in symrep.check("scara", name="M_symmetric")]
     [('M_symmetric', 'proved')]
     """
-    from symrep.codegen.model_units import model_reference
-    from symrep.proofs.catalog import all_obligations
+    from symrep.application import obligations as obligations_of
+    from symrep.apps import APPLICATIONS
+    from symrep.kinds import model_reference
     from symrep.proofs.obligation import discharge
 
-    obligations = all_obligations(None if model is None else [model_reference(model)])
+    obligations = obligations_of(APPLICATIONS, None if model is None else [model_reference(model)])
     if name is not None:
         obligations = [o for o in obligations if fnmatch.fnmatch(o.name, name)]
     return [discharge(o) for o in obligations]
@@ -148,12 +147,15 @@ def emit(model, out):
     >>> [p for p in written if p.startswith("c/")]
     ['c/scara.c', 'c/scara.h', 'c/symrep_common.h']
     """
-    from symrep.codegen.catalog import build_units
+    from symrep.application import build_committed_units, renames
+    from symrep.apps import APPLICATIONS
     from symrep.codegen.emit import render_tree
     from symrep.codegen.files import write_tree
-    from symrep.codegen.model_units import units_for_model
+    from symrep.kinds import emission_units, model_reference
 
-    units = build_units() if model is None else units_for_model(model)
-    files = render_tree(units)
+    if model is None:
+        files = render_tree(build_committed_units(APPLICATIONS), renamed_from=renames(APPLICATIONS))
+    else:
+        files = render_tree(emission_units(model_reference(model)))
     write_tree(files, Path(out))
     return sorted(files)

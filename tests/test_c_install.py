@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from symrep.codegen.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.codegen.status import STATUSES
 
 PROGRAM = Path(__file__).with_name("c") / "installed_library_user.c"

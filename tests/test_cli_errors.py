@@ -12,7 +12,7 @@ import pytest
 from symrep.cli import check as check_module
 from symrep.cli.main import EXIT_DOMAIN, EXIT_INTERRUPTED, EXIT_USAGE, main
 from symrep.errors import ModelError
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 from symrep.proofs.obligation import (PROVED, UNDECIDED, BudgetExceeded, Obligation, Verdict,
                                       discharge, time_budget)
 
@@ -60,7 +60,7 @@ def test_a_broken_model_file_is_one_line_exit_2(capsys, tmp_path, content):
 @pytest.mark.parametrize("body", ["x = " + "9" * 5000 + "\n", "x = " + "[" * 5000 + "]" * 5000 + "\n"])
 def test_huge_integers_and_deep_nesting_are_one_line_exit_2(capsys, tmp_path, body):
     path = tmp_path / "big.toml"
-    path.write_text((DATA_DIR / "scara.toml").read_text() + body)
+    path.write_text(resolve_model_path("scara").read_text() + body)
     code, err = run(capsys, "derive", str(path))
     assert code == EXIT_USAGE and one_line(err).startswith("symrep: error:")
 
@@ -161,13 +161,11 @@ def test_derive_past_its_budget_is_undecided_exit_1(capsys, monkeypatch):
 
 @pytest.mark.parametrize("name", ["my-arm", "int", "2dof", "arm;x", "_Reserved"])
 def test_a_model_name_that_is_not_a_c_identifier_is_one_line_exit_2(capsys, tmp_path, name):
-    text = (DATA_DIR / "scara.toml").read_text()
+    text = resolve_model_path("scara").read_text()
     model = tmp_path / "arm.toml"
     model.write_text(text.replace('name = "scara"', f'name = "{name}"', 1))
     assert f'name = "{name}"' in model.read_text()
-    for verb in (("derive",), ("emit", "--unit", "scara", "--model", f"scara={model}",
-                                "--out", str(tmp_path / "out"))):
-        argv = [*verb, str(model)] if verb == ("derive",) else list(verb)
+    for argv in (("derive", str(model)), ("emit", str(model), "--out", str(tmp_path / "out"))):
         code, err = run(capsys, *argv)
         assert code == EXIT_USAGE and "Traceback" not in err
         assert "model.name" in one_line(err) and "[A-Za-z_][A-Za-z0-9_]*" in err

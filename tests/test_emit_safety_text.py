@@ -8,7 +8,7 @@ import pytest
 
 from symrep.cli.main import main
 from symrep.codegen.templates import COMMENT_MAX_LENGTH, c_comment, c_header_name, render
-from symrep.models.loading import DATA_DIR
+from symrep.models.loading import resolve_model_path
 
 PAYLOAD = "*/ int x = 42; /* caf\u00e9 \u20ac ??/ back\\\\slash \\\"quote\\\" \\n#define y 1\\n\\t tab"
 
@@ -52,8 +52,8 @@ def test_header_names_are_checked_not_escaped():
             c_header_name(bad)
 
 
-def _payload_model(tmp_path, template, name):
-    text = (DATA_DIR / template).read_text()
+def _payload_model(tmp_path, shipped, name):
+    text = resolve_model_path(shipped).read_text()
     text = re.sub(r'^description = ".*"$', lambda _: f'description = "{PAYLOAD}"', text, count=1, flags=re.M)
     text = re.sub(r'^source = ".*"$', lambda _: f'source = "{PAYLOAD}"', text, count=1, flags=re.M)
     assert PAYLOAD in text
@@ -65,11 +65,10 @@ def _payload_model(tmp_path, template, name):
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
 def test_injection_in_description_and_source_compiles_to_no_data_symbol(tmp_path, capsys, compiler):
     assert shutil.which(compiler), f"{compiler} is required"
-    scara = _payload_model(tmp_path, "scara.toml", "evil\narm.toml")
-    pendulum = _payload_model(tmp_path, "seed002_pendulum.toml", "evil_pendulum.toml")
+    scara = _payload_model(tmp_path, "scara", "evil\narm.toml")
+    pendulum = _payload_model(tmp_path, "pendulum", "evil_pendulum.toml")
     out = tmp_path / "out"
-    code = main(["emit", "--unit", "scara", "--unit", "seed002", "--model", f"scara={scara}",
-                 "--model", f"seed002={pendulum}", "--out", str(out)])
+    code = main(["emit", str(scara), str(pendulum), "--out", str(out)])
     assert code == 0, capsys.readouterr().err
     sources = sorted((out / "c").glob("*.[ch]"))
     texts = {p.name: p.read_text(encoding="ascii") for p in sources}  # ASCII only, or this raises

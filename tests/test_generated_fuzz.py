@@ -14,8 +14,8 @@ import shutil
 import pytest
 
 from symrep.codegen import fuzz_driver
-from symrep.codegen.native import GENERATED, manifest
 from symrep.codegen.status import BY_NAME
+from symrep.runtime.native import GENERATED, manifest
 
 ITERATIONS = 4
 SPECIAL_VALUES = 9
@@ -35,8 +35,9 @@ def listed_functions(document):
 
 # Functions the argument-level description cannot drive, and why (each is exercised by its own tests).
 NOT_DESCRIBED = {
-    "seed000_sim_run": "takes a controller callback (tests/test_seed000_simulation.py)",
-    "seed000_sim_rc_controller": "void *context of two controller states (tests/test_seed000_simulation.py)",
+    "fuzzy_repetitive_simulation_run": "takes a controller callback (tests/test_fuzzy_repetitive_simulation.py)",
+    "fuzzy_repetitive_simulation_rc_controller": "void *context of two controller states "
+                                                 "(tests/test_fuzzy_repetitive_simulation.py)",
 }
 
 

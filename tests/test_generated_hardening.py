@@ -10,16 +10,16 @@ import subprocess
 import numpy as np
 import pytest
 
-from symrep.codegen.native import GENERATED, NativeFunction, load_library, manifest
+from symrep.apps.fuzzy_repetitive.native import builtin_config, library, structures
 from symrep.codegen.status import BY_NAME, status_name
-from symrep.simulation.seed000_native import builtin_config, library, structures
+from symrep.runtime.native import GENERATED, NativeFunction, load_library, manifest
 
 INT_MAX = 2**31 - 1
 ARGUMENT = BY_NAME["SYMREP_ERR_ARGUMENT"].value
 
 
 def _rc_init(**fields):
-    """seed000_rc_init on a copy of a valid const config with ``fields`` replaced; the state is
+    """fuzzy_repetitive_init on a copy of a valid const config with ``fields`` replaced; the state is
     pre-filled with a byte pattern so that "untouched on error" can be checked bytewise."""
     Config, State = structures()[:2]
     config = Config.from_buffer_copy(builtin_config("exact_fixed"))
@@ -30,7 +30,7 @@ def _rc_init(**fields):
         else:
             setattr(config, name, value)
     state = State.from_buffer_copy(b"\x5a" * ctypes.sizeof(State))
-    status = library().seed000_rc_init(ctypes.byref(state), ctypes.byref(config))
+    status = library().fuzzy_repetitive_init(ctypes.byref(state), ctypes.byref(config))
     return status, bytes(state) == b"\x5a" * ctypes.sizeof(State)
 
 
@@ -69,13 +69,13 @@ def test_step_refuses_a_state_that_init_never_filled():
     pattern = b"\x5a" * ctypes.sizeof(State)
     state = State.from_buffer_copy(pattern)
     ur = ctypes.c_double(0.0)
-    assert status_name(library().seed000_rc_step(ctypes.byref(state), 0.1, ctypes.byref(ur))) \
+    assert status_name(library().fuzzy_repetitive_step(ctypes.byref(state), 0.1, ctypes.byref(ur))) \
         == "SYMREP_ERR_ARGUMENT"
     assert bytes(state) == pattern and ur.value == 0.0
 
 
 def test_preview_at_the_period_limit_is_accepted_exactly_when_it_fits():
-    limits = manifest()["units"]["seed000"]["controller"]
+    limits = manifest()["units"]["fuzzy_repetitive"]["controller"]
     period = builtin_config("exact_fixed").period
     assert _rc_init(preview=period - 1, nq=1, q=[0.25, 0.5, 0.25])[0] == 0
     assert _rc_init(preview=period, nq=1, q=[0.25, 0.5, 0.25])[0] == ARGUMENT

@@ -6,7 +6,6 @@ ModelError (issue 9, items 1-4, 6-7, model side)."""
 import copy
 import math
 import os
-import re
 import sys
 import tomllib
 from pathlib import Path
@@ -19,16 +18,16 @@ import sympy as sp
 from symrep.errors import ModelError
 from symrep.models import fields, load_model
 from symrep.models.expression_field import MAX_EXPONENT, parse_expression
-from symrep.models.loading import DATA_DIR, parse_document
+from symrep.models.loading import available_models, parse_document, resolve_model_path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "symrep"
-SHIPPED = sorted(p.stem for p in DATA_DIR.glob("*.toml"))
+SHIPPED = available_models()
 X1, X2 = sp.Symbol("x1", real=True), sp.Symbol("x2", real=True)
 VARIABLES = {"x1": X1, "x2": X2}
 
 
 def document(name):
-    return tomllib.loads((DATA_DIR / f"{name}.toml").read_text())
+    return tomllib.loads(resolve_model_path(name).read_text())
 
 
 def problems_of(doc, source="my_arm.toml"):
@@ -215,7 +214,7 @@ def test_every_table_of_every_kind_refuses_an_unknown_key(name):
 
 
 def test_one_load_reports_every_problem_one_per_line(tmp_path):
-    text = (DATA_DIR / "scara.toml").read_text()
+    text = resolve_model_path("scara").read_text()
     for old, new in [("mass = 6.5225", "mass = -1.0"), ("coulomb = 1.734", "coulomb = -2.0"),
                      ('name = "scara"', 'name = "my arm"'), ("viscous = 2.288", "viscouss = 2.288")]:
         text = text.replace(old, new, 1)
@@ -243,7 +242,7 @@ def test_the_report_stops_at_the_limit():
 
 @pytest.mark.parametrize("bad", ["my arm", "3dof", "int", "x" * 41, "__x", "_Reserved", "arm-2",
                                  "a*/b", "é", "", 7])
-@pytest.mark.parametrize("model_name", ["scara", "motion_simulator", "seed002_pendulum"])
+@pytest.mark.parametrize("model_name", ["scara", "motion_simulator", "pendulum"])
 def test_model_names_must_be_c_identifiers(model_name, bad):
     errors = problems_of(replaced(document(model_name), ("model", "name"), bad))
     assert [e.field for e in errors] == ["model.name"]
@@ -295,7 +294,7 @@ def test_any_value_of_any_type_gives_model_error_or_loads(name):
     assert tried > 100
 
 
-PENDULUM = (DATA_DIR / "seed002_pendulum.toml").read_text()
+PENDULUM = resolve_model_path("pendulum").read_text()
 
 
 @pytest.mark.parametrize("g, reason", [
@@ -307,7 +306,7 @@ PENDULUM = (DATA_DIR / "seed002_pendulum.toml").read_text()
     ("sin(x1)*x2", "g = 0 at the region centre"),
 ])
 def test_a_vanishing_g_is_refused_and_no_obligation_can_run_on_it(tmp_path, g, reason):
-    from symrep.proofs import seed002_model
+    from symrep.proofs import nonlinear_class
 
     path = tmp_path / "degenerate.toml"
     path.write_text(PENDULUM.replace('g = "1.5 + 0.5*cos(x1)"', f'g = "{g}"'))
@@ -316,7 +315,7 @@ def test_a_vanishing_g_is_refused_and_no_obligation_can_run_on_it(tmp_path, g, r
     assert caught.value.field == "plant.g" and reason in str(caught.value)
     assert "assumption 2" in str(caught.value)
     with pytest.raises(ModelError):
-        seed002_model.obligations(str(path))
+        nonlinear_class.obligations(str(path))
 
 
 # ---- item 6, model side: reading never raises anything else ------------------------------------

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 import symrep
-from symrep.codegen.native import NativeFunction
-from symrep.errors import StatusError
+from symrep.runtime.native import NativeFunction
+from symrep.runtime.status_error import StatusError
 
 RNG = np.random.default_rng(12)
 

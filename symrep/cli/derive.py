@@ -1,19 +1,11 @@
 """``symrep derive MODEL``: derive a model symbolically and print the result."""
 
-import importlib
-
 import sympy as sp
 
 from symrep.cli.output import add_budget_argument, print_json, stderr, stdout
+from symrep.kinds import kind_of
 from symrep.models import load_model
 from symrep.proofs.obligation import BudgetExceeded, time_budget
-
-# model kind -> module exposing ``describe(model_ref) -> dict[str, sympy object]``
-DESCRIBERS = {
-    "serial_chain": "symrep.mechanics.serial_chain_dynamics",
-    "nonlinear_class": "symrep.control.nonlinear_repetitive.describe",
-    "motion_simulator": "symrep.mechanics.motion_simulator_describe",
-}
 
 
 def register(subparsers):
@@ -30,10 +22,9 @@ def register(subparsers):
 
 def run(args):
     model = load_model(args.model)
-    module = importlib.import_module(DESCRIBERS[model.kind])
     try:
         with time_budget(args.budget):
-            quantities, parameters = module.describe(args.model, numeric=args.numeric)
+            quantities, parameters = kind_of(args.model).describe(args.model, numeric=args.numeric)
     except BudgetExceeded as exc:
         stderr.print(f"symrep: derive {model.name}: undecided ({exc})", markup=False, highlight=False)
         return 1

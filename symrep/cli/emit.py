@@ -1,5 +1,9 @@
 """``symrep emit``: regenerate the CasADi functions, C library and manifest.
 
+``symrep emit --all`` writes the committed tree (every application's models and units, in
+registry order); ``symrep emit MODEL [MODEL ...] --out DIR`` the units of any models (shipped
+names or TOML paths, by their kind); ``--unit APP`` adds an application's own units.
+
 The output folder is checked, locked and staged before anything is derived, and the new tree
 replaces the old one as a whole (symrep.codegen.files): an interrupted emit leaves the old tree,
 and files symrep did not write are kept.
@@ -7,11 +11,13 @@ and files symrep did not write are kept.
 
 from pathlib import Path
 
+from symrep.application import build_committed_units, committed_units, renames
+from symrep.apps import APPLICATIONS
 from symrep.cli.output import progress_bar, stderr
-from symrep.codegen.catalog import build_units, unit_labels
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import output_folder, read_tree
 from symrep.errors import SymrepError
+from symrep.kinds import emission_units
 
 DEFAULT_OUT = Path(__file__).resolve().parents[2] / "generated"
 
@@ -22,10 +28,11 @@ def register(subparsers):
                                    "into a sibling folder and swap it in as a whole. Only files listed "
                                    "in the folder's symrep manifest.json are replaced or removed. "
                                    "Deterministic: the same bytes every run.")
+    parser.add_argument("models", nargs="*", metavar="MODEL",
+                        help="shipped model name or path to a TOML file; its kind's units are emitted")
     parser.add_argument("--all", action="store_true", help="emit every unit (the committed tree)")
-    parser.add_argument("--unit", action="append", choices=unit_labels(), help="emit only this unit")
-    parser.add_argument("--model", action="append", default=[], metavar="UNIT=MODEL",
-                        help="derive UNIT from another model file, e.g. scara=my_arm.toml")
+    parser.add_argument("--unit", action="append", default=[], choices=_application_units(),
+                        help="also emit this application's own units (controllers, loops)")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default: generated/)")
     parser.add_argument("--force", action="store_true",
                         help="write into a non-empty folder that has no symrep manifest "
@@ -35,40 +42,47 @@ def register(subparsers):
     parser.set_defaults(run=run)
 
 
-def _overrides(pairs):
-    result = {}
-    for pair in pairs:
-        label, sep, ref = pair.partition("=")
-        if not sep or label not in unit_labels() or not ref:
-            raise SymrepError(f"--model: must be UNIT=MODEL with UNIT one of {unit_labels()} (got {pair!r})")
-        result[label] = ref
-    return result
+def _application_units():
+    return [app.name for app in APPLICATIONS if app.units is not None]
+
+
+def _selected(args):
+    """``(count, build() -> [EmitUnit], renamed_from)`` for the arguments (nothing derived yet)."""
+    if args.all:
+        if args.models or args.unit:
+            raise SymrepError("emit: --all emits the committed tree; give no MODEL or --unit with it")
+        return (len(committed_units(APPLICATIONS)), lambda: build_committed_units(APPLICATIONS),
+                renames(APPLICATIONS))
+    if not args.models and not args.unit:
+        raise SymrepError("emit: give --all, a MODEL (shipped name or .toml path) or --unit APP")
+    apps = {app.name: app for app in APPLICATIONS}
+
+    def build():
+        units = [u for ref in dict.fromkeys(args.models) for u in emission_units(ref)]
+        for name in args.unit:
+            built = apps[name].units()
+            units.extend(built if isinstance(built, (list, tuple)) else [built])
+        return units
+    return len(args.models) + len(args.unit), build, None
 
 
 def run(args):
-    if not args.all and not args.unit:
-        raise SymrepError("emit: give --all or at least one --unit")
-    partial = bool(args.unit) and not args.all
-    if (partial or args.model) and args.out.resolve() == DEFAULT_OUT and not args.check:
-        raise SymrepError("emit: a partial or overridden emit would replace the committed generated/; "
-                          "pass --out DIR")
-    labels = None if args.all else args.unit
-    overrides = _overrides(args.model)
+    count, build, renamed_from = _selected(args)
+    if not args.all and args.out.resolve() == DEFAULT_OUT and not args.check:
+        raise SymrepError("emit: a partial emit would replace the committed generated/; pass --out DIR")
     if args.check:
-        return _check(args.out, _render(labels, overrides))
+        return _check(args.out, _render(count, build, renamed_from))
     with output_folder(args.out, force=args.force) as folder:   # fails fast, before deriving
-        files = _render(labels, overrides)
+        files = _render(count, build, renamed_from)
         removed = folder.commit(files)
     stderr.print(f"wrote {len(files)} files to {args.out}"
                  + (f", removed {len(removed)} stale" if removed else ""))
     return 0
 
 
-def _render(labels, overrides):
-    count = len(labels) if labels else len(unit_labels())
+def _render(count, build, renamed_from):
     with progress_bar("deriving and emitting", count) as advance:
-        units = build_units(labels, overrides)
-        return render_tree(units, progress=advance)
+        return render_tree(build(), progress=advance, renamed_from=renamed_from)
 
 
 def _check(out, files):

@@ -1,41 +1,30 @@
 """Render emission units into the generated tree: C files, CasADi files, Makefile, manifest."""
 
 from symrep import __version__
-from symrep.codegen.c_backend import lower
-from symrep.codegen.casadi_backend import casadi_function, serialized
+from symrep.codegen.backend import BACKENDS, C, banner_context
 from symrep.codegen.manifest import manifest_text
 from symrep.codegen.status import STATUSES
 from symrep.codegen.templates import render
 
-
-def banner_context(filename, origin, op_count=None):
-    """Template variables of templates/c/banner.jinja for one generated file."""
-    return {"filename": filename, "origin": origin, "version": __version__, "op_count": op_count}
+__all__ = ["banner_context", "render_tree", "render_unit"]
 
 
 def render_unit(unit):
-    """``({relative path: content}, [LoweredFunction])`` for one :class:`EmitUnit`."""
-    lowered = [lower(spec) for spec in unit.functions]
-    total_ops = sum(f.op_count for f in lowered)
-    header = f"{unit.name}.h"
-    context = {
-        "unit": unit, "functions": lowered, "header": header,
-        "guard": f"SYMREP_{unit.name.upper()}_H",
-        "parameters": sorted((k, repr(v)) for k, v in unit.parameters.items()),
-    }
-    files = {
-        f"c/{header}": render("c/unit.h.jinja", **context, **banner_context(header, unit.origin, total_ops)),
-        f"c/{unit.name}.c": render("c/unit.c.jinja", **context,
-                                   **banner_context(f"{unit.name}.c", unit.origin, total_ops)),
-    }
-    for spec in unit.functions:
-        files[f"casadi/{spec.name}.casadi"] = serialized(casadi_function(spec))
+    """``({relative path: content}, [LoweredFunction])`` for one :class:`EmitUnit`: every backend's
+    files, then the unit's own ``extra_files``."""
+    files, lowered = {}, []
+    for backend in BACKENDS:
+        rendered = backend.render_unit(unit)
+        files.update(rendered.files)
+        if backend is C:
+            lowered = rendered.functions
     files.update(unit.extra_files)
     return files, lowered
 
 
-def render_tree(units, progress=None):
-    """Every file of the generated tree for ``units`` (in memory; nothing is written here)."""
+def render_tree(units, progress=None, renamed_from=None):
+    """Every file of the generated tree for ``units`` (in memory; nothing is written here);
+    ``renamed_from`` (new name -> former name) is recorded in the manifest when given."""
     files = {
         "c/symrep_common.h": render("c/symrep_common.h.jinja", statuses=STATUSES,
                                     **banner_context("symrep_common.h", "symrep/codegen/status.py")),
@@ -52,5 +41,5 @@ def render_tree(units, progress=None):
         units_lowered.append((unit, lowered))
         if progress is not None:
             progress(unit.name)
-    files["manifest.json"] = manifest_text(units_lowered, [*files, "manifest.json"])
+    files["manifest.json"] = manifest_text(units_lowered, [*files, "manifest.json"], renamed_from)
     return files

@@ -27,11 +27,12 @@ def function_entry(unit, lowered):
     }
 
 
-def manifest_text(units_lowered, files=()):
+def manifest_text(units_lowered, files=(), renamed_from=None):
     """The manifest as deterministic JSON text, from ``[(unit, [LoweredFunction])]``.
 
     ``files`` are the relative paths of every file of the tree: the list symrep reads back on the
-    next emit to know which files in the folder are its own (symrep.codegen.files).
+    next emit to know which files in the folder are its own (symrep.codegen.files). With
+    ``renamed_from`` (new name -> former name), that mapping under the key of that name.
     """
     document = {
         "files": sorted(set(files)),
@@ -44,4 +45,6 @@ def manifest_text(units_lowered, files=()):
                               "source": f"c/{unit.name}.c", **unit.extra_manifest}
                   for unit, _ in units_lowered},
     }
+    if renamed_from:
+        document["renamed_from"] = dict(renamed_from)
     return json.dumps(document, indent=2, sort_keys=True) + "\n"

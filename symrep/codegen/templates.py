@@ -2,6 +2,9 @@
 template variable is an error, never an empty string in generated code), and the filters through
 which every piece of free text reaches generated files.
 
+From the source tree (or an editable install) the templates are ``<repo>/templates``; a wheel ships
+them inside the package as ``symrep/templates`` (the build hook in ``setup.py``).
+
 Free text (a model's description, its file name, port descriptions, parameter reprs, anything a
 model file can influence) is untrusted: written as is into a C comment, ``*/ int x = 42; /*``
 would become live code. Every template prints such text through ``|c_comment``, which keeps it
@@ -14,9 +17,12 @@ from pathlib import Path
 
 import jinja2
 
+from symrep.codegen.c_literal import c_number
 from symrep.codegen.c_strings import c_string_literal
 
-TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
+_PACKAGED = Path(__file__).resolve().parents[1] / "templates"   # installed from a wheel
+_SOURCE = Path(__file__).resolve().parents[2] / "templates"     # the source tree
+TEMPLATE_DIR = _PACKAGED if _PACKAGED.is_dir() else _SOURCE
 
 # Longest free text kept in one comment; longer text is cut and ends in COMMENT_ELLIPSIS.
 COMMENT_MAX_LENGTH = 200
@@ -85,8 +91,8 @@ def c_header_name(name):
 def environment():
     """The shared environment; templates are addressed as ``c/unit.c.jinja`` etc."""
     if not TEMPLATE_DIR.is_dir():
-        raise FileNotFoundError(f"templates folder not found at {TEMPLATE_DIR} "
-                                "(symrep must be installed editable from its source tree)")
+        raise FileNotFoundError(f"templates folder not found (looked in {_PACKAGED} and {_SOURCE}): "
+                                "reinstall symrep (the wheel ships them as symrep/templates)")
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATE_DIR)),
         undefined=jinja2.StrictUndefined,
@@ -98,6 +104,7 @@ def environment():
     env.filters["c_comment"] = c_comment
     env.filters["c_header_name"] = c_header_name
     env.filters["c_string"] = c_string_literal
+    env.filters["c_number"] = c_number   # every number a template writes into C
     return env
 
 

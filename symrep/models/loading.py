@@ -6,6 +6,9 @@ from pathlib import Path
 from symrep.errors import ModelError
 
 DATA_DIR = Path(__file__).with_name("data")
+# Applications ship their models as TOML files under symrep/apps/<app>/models/ (found by this
+# layout convention, without importing the applications).
+APPS_DIR = Path(__file__).resolve().parents[1] / "apps"
 
 
 def _parsers():
@@ -18,9 +21,20 @@ def _parsers():
             "motion_simulator": parse_motion_simulator}
 
 
+def shipped_model_files():
+    """``{name: path}`` of every model file shipped with symrep (core data and applications)."""
+    paths = sorted(DATA_DIR.glob("*.toml")) + sorted(APPS_DIR.glob("*/models/*.toml"))
+    files = {}
+    for path in paths:
+        if path.stem in files:
+            raise ModelError("model", f"shipped name must be unique (also {files[path.stem]})", path.stem, str(path))
+        files[path.stem] = path
+    return files
+
+
 def available_models():
     """Names of the model files shipped with symrep, sorted."""
-    return sorted(p.stem for p in DATA_DIR.glob("*.toml"))
+    return sorted(shipped_model_files())
 
 
 MAX_FILE_BYTES = 1_000_000   # a model file is small; a larger one is refused before parsing
@@ -38,7 +52,8 @@ def resolve_model_path(name_or_path):
     try:
         candidate = Path(name_or_path)
         given = candidate.suffix == ".toml" or candidate.exists()
-        found = candidate.is_file() if given else (DATA_DIR / f"{name_or_path}.toml").is_file()
+        shipped = None if given else shipped_model_files().get(str(name_or_path))
+        found = candidate.is_file() if given else shipped is not None
     except (OSError, ValueError, TypeError) as exc:   # NUL in the name, name too long, ...
         raise ModelError("model", f"must be a shipped model name or a readable .toml file "
                          f"({type(exc).__name__})", shown) from None
@@ -47,7 +62,7 @@ def resolve_model_path(name_or_path):
     if given:
         return candidate
     if found:
-        return DATA_DIR / f"{name_or_path}.toml"
+        return shipped
     raise ModelError("model", f"must be one of {available_models()} or a path to a .toml file", shown)
 
 

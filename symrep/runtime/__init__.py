@@ -1,1 +1,2 @@
-"""Calling generated C from Python: the compiled extension (:mod:`symrep.runtime.compiled`)."""
+"""Loading and calling generated code: the C library through ctypes, the compiled extension
+(:mod:`symrep.runtime.compiled`), the CasADi functions, status codes."""

@@ -4,8 +4,9 @@ The emitted tree is rendered in memory (the ``symrep emit`` machinery); its byte
 template and the toolchain identify a cache folder ``<cache>/compiled/<sha256>``, where the tree is
 written, built with its own Makefile and linked into a CPython extension. A second ``compile`` of
 the same model file (same path and content) in the same process reuses the rendered tree; a later
-process derives it again, finds the folder and only imports the extension. The folder is assembled under a temporary name and renamed into place, so a failed
-or concurrent build never leaves a half-built entry.
+process derives it again, finds the folder and only imports the extension. The folder is assembled
+under a temporary name and renamed into place, so a failed or concurrent build never leaves a
+half-built entry.
 """
 
 import hashlib
@@ -17,11 +18,11 @@ from pathlib import Path
 
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.codegen.model_units import model_reference, units_for_model
-from symrep.codegen.native import function_entries
 from symrep.errors import SymrepError
+from symrep.kinds import emission_units, model_reference
 from symrep.models.loading import resolve_model_path
 from symrep.runtime.extension import build_extension, build_signature, extension_source, load_extension, method_name
+from symrep.runtime.native import function_entries
 
 _RENDERED = {}   # _model_key -> (rendered files, model name, origin): derive once per process
 _LOADED = {}     # built module path -> imported extension module
@@ -113,7 +114,7 @@ def compile(model, cache_dir=None):  # noqa: A001 - the public name the API docu
     reference = model_reference(model)
     key = _model_key(reference)
     if key not in _RENDERED:
-        units = units_for_model(reference)
+        units = emission_units(reference)
         _RENDERED[key] = (render_tree(units), units[0].model, units[0].origin)
     files, name, origin = _RENDERED[key]
     digest = source_hash(files)

@@ -47,11 +47,6 @@ def _port_context(port):
             "shape": core, "batch_shape": batch}
 
 
-def _comment(text):
-    """``text`` safe inside a C block comment: printable ASCII only, no ``*/``."""
-    return "".join(c if 32 <= ord(c) < 127 else "?" for c in text).replace("*/", "* /")
-
-
 def _identifier(name):
     if not _IDENTIFIER.match(name):
         raise SymrepError(f"generated name {name!r} is not a C identifier")
@@ -98,7 +93,7 @@ def extension_source(module, entries, headers, model_name, origin):
                           "doc_literal": c_string_literal(docstring(method, entry))})
     max_ports = max([1] + [max(len(f["inputs"]), len(f["outputs"])) for f in functions])
     return render(TEMPLATE, module=_identifier(module), version=__version__,
-                  origin=_comment(origin),
+                  origin=origin,
                   headers=sorted(headers), functions=functions, max_ports=max_ports,
                   module_doc_literal=c_string_literal(f"Generated C functions of {origin}."))
 
