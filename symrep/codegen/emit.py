@@ -41,6 +41,9 @@ def render_tree(units, progress=None):
                                     **banner_context("symrep_common.h", "symrep/codegen/status.py")),
         "Makefile": render("make/Makefile.jinja", version=__version__),
     }
+    # Imported here: cortex_m4_files imports banner_context from this module.
+    from symrep.codegen.cortex_m4_files import target_files
+    files.update(target_files())
     units_lowered = []
     for unit in units:
         unit_files, lowered = render_unit(unit)

@@ -7,7 +7,7 @@ import tempfile
 from pathlib import Path
 
 # Sub-folders of the output tree that symrep owns; stale files there are removed on emit.
-OWNED = ("c", "casadi")
+OWNED = ("c", "casadi", "target")
 
 
 def write_atomically(path, data):
