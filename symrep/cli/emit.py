@@ -20,6 +20,12 @@ def register(subparsers):
     parser.add_argument("--model", action="append", default=[], metavar="UNIT=MODEL",
                         help="derive UNIT from another model file, e.g. scara=my_arm.toml")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output folder (default: generated/)")
+    parser.add_argument("--precision", choices=("double", "single"), default="double",
+                        help="scalar type of the emitted C: single = float ports, literals and "
+                        "sinf/cosf (units scara, motion_simulator, hinf_pid); default double")
+    parser.add_argument("--functions", metavar="F1,F2",
+                        help="with one --unit: emit only these functions and what they call, "
+                        "e.g. inverse_kinematics,forward_dynamics")
     parser.add_argument("--check", action="store_true",
                         help="write nothing; exit 1 if the output folder differs from a fresh emit")
     parser.set_defaults(run=run)
@@ -38,14 +44,19 @@ def _overrides(pairs):
 def run(args):
     if not args.all and not args.unit:
         raise SymrepError("emit: give --all or at least one --unit")
-    partial = bool(args.unit) and not args.all
+    if args.functions is not None and (args.all or not args.unit or len(args.unit) != 1):
+        raise SymrepError("emit: --functions needs exactly one --unit (and no --all)")
+    functions = None if args.functions is None else [f.strip() for f in args.functions.split(",") if f.strip()]
+    if functions is not None and not functions:
+        raise SymrepError("emit: --functions: give at least one function name")
+    partial = (bool(args.unit) and not args.all) or functions is not None or args.precision != "double"
     if (partial or args.model) and args.out.resolve() == DEFAULT_OUT and not args.check:
         raise SymrepError("emit: a partial or overridden emit would replace the committed generated/; "
                           "pass --out DIR")
     labels = None if args.all else args.unit
     count = len(labels) if labels else len(unit_labels())
     with progress_bar("deriving and emitting", count) as advance:
-        units = build_units(labels, _overrides(args.model))
+        units = build_units(labels, _overrides(args.model), args.precision, functions)
         files = render_tree(units, progress=advance)
     if args.check:
         existing = read_tree(args.out)

@@ -8,21 +8,28 @@ no C structure itself.
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.codegen.ast import float32, real
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
+from symrep.codegen.function_spec import C_TYPE, FINITE_CHECK
 from symrep.codegen.op_count import _EXPANDED_POWER_LIMIT, op_count
 
 _expand_small_powers = create_expand_pow_optimization(_EXPANDED_POWER_LIMIT)
 
 
 class _PortPrinter(C99CodePrinter):
-    """C99 printer that prints input symbols as array accesses (``q[1]``)."""
+    """C99 printer that prints input symbols as array accesses (``q[1]``); in single precision
+    literals carry the F suffix (9 significant digits) and math functions are sinf, sqrtf, ..."""
 
-    def __init__(self, names):
+    def __init__(self, names, precision="double"):
         # No math macros (M_PI_2, M_SQRT2, M_LN2, ...): they are POSIX, not C99.
-        super().__init__({"strict": False, "math_macros": {}})
+        settings = {"strict": False, "math_macros": {}}
+        if precision == "single":
+            settings["type_aliases"] = {real: float32}
+        super().__init__(settings)
         self._names = names
+        self._single = precision == "single"
 
     def _print_Symbol(self, expr):
         return self._names.get(expr) or super()._print_Symbol(expr)
@@ -31,6 +38,11 @@ class _PortPrinter(C99CodePrinter):
     # (lower() already substitutes them; this covers any other use of the printer).
     def _print_Pi(self, expr):
         return self._print(sp.Float(sp.pi, 17))
+
+    def _print_sign(self, expr):
+        # The comparison difference is an int: cast it, or -Wconversion flags int -> float.
+        text = super()._print_sign(expr)
+        return f"((float){text})" if self._single else text
 
     def _print_Exp1(self, expr):
         return self._print(sp.Float(sp.E, 17))
@@ -50,6 +62,16 @@ class LoweredFunction:
     def name(self):
         return self.spec.name
 
+    @property
+    def real(self):
+        """C scalar type of the ports and temporaries."""
+        return C_TYPE[self.spec.precision]
+
+    @property
+    def finite(self):
+        """Name of the all-finite check of symrep_common.h for that type."""
+        return FINITE_CHECK[self.spec.precision]
+
 
 def lower(spec):
     """Lower a :class:`~symrep.codegen.function_spec.FunctionSpec` to C statements.
@@ -68,7 +90,7 @@ def lower(spec):
     options = ({"optimizations": "basic", "order": "canonical"} if spec.cse == "full"
                else {"optimizations": None, "order": "none"})   # see FunctionSpec.cse
     replacements, reduced = sp.cse(condition_exprs + outputs, symbols=sp.numbered_symbols("t"), **options)
-    printer = _PortPrinter(names)
+    printer = _PortPrinter(names, spec.precision)
 
     def code(expr):
         return printer.doprint(optimize(expr, [_expand_small_powers]))

@@ -2,6 +2,8 @@
 
 import importlib
 
+from symrep.errors import SymrepError
+
 # (unit label, module exposing build_unit(model_ref) or build_unit(), model ref or None);
 # build_unit returns one EmitUnit or a list of them (one C file pair each).
 UNITS = [
@@ -18,15 +20,32 @@ def unit_labels():
     return [label for label, _, _ in UNITS]
 
 
-def build_units(labels=None, model_overrides=None):
-    """Build the :class:`~symrep.codegen.unit.EmitUnit` objects for ``labels`` (default all)."""
+def build_units(labels=None, model_overrides=None, precision="double", functions=None):
+    """Build the :class:`~symrep.codegen.unit.EmitUnit` objects for ``labels`` (default all).
+
+    ``precision`` "single" emits float code (only units whose module sets ``SUPPORTS_SINGLE``);
+    ``functions`` selects functions (modules that set ``SELECTABLE``), with their dependencies."""
     overrides = model_overrides or {}
     units = []
     for label, module, model_ref in UNITS:
         if labels is not None and label not in labels:
             continue
-        builder = importlib.import_module(module).build_unit
+        unit_module = importlib.import_module(module)
+        options = {}
+        if precision != "double":
+            if not getattr(unit_module, "SUPPORTS_SINGLE", False):
+                supported = [lab for lab, mod, _ in UNITS
+                             if getattr(importlib.import_module(mod), "SUPPORTS_SINGLE", False)]
+                raise SymrepError(f"--precision {precision}: unit {label} is double only "
+                                  f"(single is available for {', '.join(supported)})")
+            options["precision"] = precision
+        if functions is not None:
+            if not getattr(unit_module, "SELECTABLE", False):
+                raise SymrepError(f"--functions: unit {label} has no function selection "
+                                  "(available for scara and motion_simulator)")
+            options["functions"] = functions
         ref = overrides.get(label, model_ref)
-        built = builder(ref) if ref is not None else builder()
+        built = unit_module.build_unit(ref, **options) if ref is not None \
+            else unit_module.build_unit(**options)
         units.extend(built if isinstance(built, (list, tuple)) else [built])
     return units

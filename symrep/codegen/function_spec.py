@@ -14,6 +14,12 @@ import sympy as sp
 from symrep.codegen.status import BY_NAME
 
 _IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+PRECISIONS = ("double", "single")
+# Per precision: C scalar type, all-finite check of symrep_common.h, suffix of literals and of
+# the math functions (0.5f, fabsf) in templates.
+C_TYPE = {"double": "double", "single": "float"}
+FINITE_CHECK = {"double": "symrep_all_finite", "single": "symrep_all_finite_float"}
+SUFFIX = {"double": "", "single": "f"}
 _RESERVED = re.compile(r"^(t\d+|out|status|i|symrep_.*)$")
 
 
@@ -119,6 +125,9 @@ class FunctionSpec:
         In ABI order.
     conditions : tuple of DomainCondition
         Checked after the inputs are known finite, before anything is written.
+    precision : {"double", "single"}
+        Scalar type of the ports and of the arithmetic: ``double`` (default) or ``float`` with
+        f-suffixed literals and sinf/cosf/... (single-precision FPUs such as the Cortex-M4F's).
     cse : {"full", "dag"}
         How the C backend eliminates common subexpressions. ``"full"`` (default) runs SymPy's
         "basic" pre-optimisation and canonical ordering: best for expression *trees*. ``"dag"``
@@ -133,12 +142,15 @@ class FunctionSpec:
     outputs: tuple
     conditions: tuple = field(default=())
     cse: str = "full"
+    precision: str = "double"
 
     def __post_init__(self):
         if not _IDENTIFIER.match(self.name):
             raise ValueError(f"function name {self.name!r} must be a C identifier")
         if self.cse not in ("full", "dag"):
             raise ValueError(f"{self.name}: cse must be 'full' or 'dag', got {self.cse!r}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"{self.name}: precision must be one of {PRECISIONS}, got {self.precision!r}")
         names = [p.name for p in self.inputs + self.outputs]
         if len(set(names)) != len(names):
             raise ValueError(f"{self.name}: port names must be unique, got {names}")

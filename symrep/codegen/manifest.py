@@ -6,6 +6,7 @@ import casadi
 import sympy
 
 from symrep import __version__
+from symrep.codegen.precision import recorded
 from symrep.codegen.status import STATUSES
 
 
@@ -15,15 +16,17 @@ def _port(port):
 
 
 def function_entry(unit, lowered):
-    """Manifest record of one lowered function."""
+    """Manifest record of one lowered function (with the measured error of its single-precision
+    version when there is one, see symrep.codegen.precision)."""
     spec = lowered.spec
-    return {
+    measured = recorded().get(spec.name)
+    return {**({"single_precision_error": measured} if measured else {}),
         "name": spec.name, "c_symbol": spec.name, "model": unit.model, "unit": unit.name,
         "header": f"c/{unit.name}.h", "casadi_file": f"casadi/{spec.name}.casadi",
         "doc": spec.doc, "inputs": [_port(p) for p in spec.inputs],
         "outputs": [_port(p) for p in spec.outputs],
         "conditions": [{"status": c.status, "message": c.message} for c in spec.conditions],
-        "op_count": lowered.op_count,
+        "op_count": lowered.op_count, "precision": spec.precision,
     }
 
 
@@ -35,6 +38,8 @@ def manifest_text(units_lowered):
         "models": {unit.model: {"origin": unit.origin, "parameters": unit.parameters}
                    for unit, _ in units_lowered},
         "functions": [function_entry(unit, f) for unit, lowered in units_lowered for f in lowered],
+        "single_precision_error": {"method": "symrep.codegen.precision (bench/bench_cortex_m4.py "
+                                   "--write-precision)", "functions": recorded()},
         "units": {unit.name: {"model": unit.model, "header": f"c/{unit.name}.h",
                               "source": f"c/{unit.name}.c", **unit.extra_manifest}
                   for unit, _ in units_lowered},

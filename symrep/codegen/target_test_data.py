@@ -42,9 +42,10 @@ _RANGES = {
 # Ports computed from other inputs rather than drawn: motor angles of the motion simulator.
 _FROM_POSE = ("q", "theta")
 # Hinf PID controller run: Table 1's middle row (k = 20, gamma = 0.14), Table 2's first gains,
-# torque limit of the motion simulator's motors; 1 kHz.
+# 1 kHz; torque limits above what the drawn errors ask for (|tau| < 100 N m), so that the
+# comparisons see the law and the integral rather than the clamp (the clamp path still runs).
 HINF_PID_RUN = {"k": [20.0, 20.0], "kp": [30.0, 30.0], "ki": [120.0, 120.0], "gamma": 0.14,
-                "tau_max": [5.0, 5.0], "dt": 1e-3}
+                "tau_max": [500.0, 500.0], "dt": 1e-3}
 # libm functions whose results may differ by an ulp between glibc (host) and newlib (target);
 # sqrt is correctly rounded on both, + - * / are IEEE 754 on both (soft-float on the M4F).
 _LIBM = re.compile(r"\b(sin|cos|tan|asin|acos|atan|atan2|exp|log|pow|sinh|cosh|tanh)f?\(")
@@ -161,10 +162,12 @@ def controller_cases(steps, rng, generated_dir):
             e = np.column_stack([_draw(rng, _RANGES["hinf_pid"]["e"], (steps, 2)),
                                  _draw(rng, _RANGES["hinf_pid"]["ed"], (steps, 2))])
             cases.append(Case(f"{prefix}_step", "hinf_pid", e, 2, header, prefix=prefix,
-                              params=HINF_PID_RUN, uses_libm=file_uses_libm(generated_dir, controller["header"])))
+                              params=HINF_PID_RUN, single=int(controller.get("precision") == "single"),
+                              uses_libm=file_uses_libm(generated_dir, controller["header"])))
         elif "config_struct" in controller:
-            # e along a decaying oscillation, so that the fuzzy tuner sees every rule region.
-            k = np.arange(10 * steps)
+            # e along a decaying oscillation, so that the fuzzy tuner sees every rule region; at
+            # least 2.5 periods (N = 100), so that the once-per-period tuning runs twice.
+            k = np.arange(max(10 * steps, 250))
             e = 0.05 * np.exp(-k / 400.0) * np.sin(2 * np.pi * k / 37.0) + 1e-3 * rng.standard_normal(k.size)
             config = next(c for c in controller["configs"] if c.endswith("perturbed_fuzzy"))
             cases.append(Case(f"{prefix}_step", "repetitive", e.reshape(-1, 1), 2, header,

@@ -9,10 +9,12 @@
   :class:`symrep.control.hinf_pid.law.HinfPid`.
 """
 
+from dataclasses import replace
+
 import sympy as sp
 
 from symrep import __version__
-from symrep.codegen.function_spec import FunctionSpec, Port
+from symrep.codegen.function_spec import C_TYPE, FINITE_CHECK, SUFFIX, FunctionSpec, Port
 from symrep.codegen.status import BY_NAME
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
@@ -21,6 +23,7 @@ from symrep.control.hinf_pid import symbolic as hs
 NAME = "hinf_pid"
 JOINTS = 2          # the motion simulator's actuated joints theta_11, theta_12
 ORIGIN = "seed 001 eq. (27), (35) (symrep/control/hinf_pid/symbolic.py)"
+SUPPORTS_SINGLE = True
 
 
 def derived_torque(n):
@@ -58,7 +61,7 @@ def torque_spec(n=JOINTS):
         (Port("tau", real(tau), "N m", "joint torques, unsaturated"),))
 
 
-def controller_files(n=JOINTS):
+def controller_files(n=JOINTS, precision="double"):
     """``{"c/hinf_pid_controller.h": ..., "c/hinf_pid_controller.c": ...}`` from the templates."""
     prefix = NAME
     context = {
@@ -66,6 +69,7 @@ def controller_files(n=JOINTS):
         "header": f"{prefix}_controller.h", "guard": f"SYMREP_{prefix.upper()}_CONTROLLER_H",
         "torque": f"{NAME}_torque", "origin": ORIGIN, "version": __version__, "op_count": None,
         "status": {name: name for name in BY_NAME},
+        "real": C_TYPE[precision], "mf": SUFFIX[precision], "finite": FINITE_CHECK[precision],
     }
     return {
         f"c/{prefix}_controller.h": render("c/hinf_pid.h.jinja", filename=f"{prefix}_controller.h",
@@ -79,17 +83,21 @@ STATE_LAYOUT = ["double k[JOINTS]", "double kp[JOINTS]", "double ki[JOINTS]", "d
                 "double tau_max[JOINTS]", "int saturate", "double z[JOINTS]"]
 
 
-def build_unit():
-    """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters)."""
+def build_unit(precision="double"):
+    """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters), its law
+    and controller in ``precision`` ("double" or "single")."""
+    real = C_TYPE[precision]
     return EmitUnit(
         name=NAME, model="seed001", origin=ORIGIN,
         description="Inverse-optimal H-infinity PID (35) of seed 001; gains are arguments.",
-        functions=[torque_spec()], parameters={"joints": JOINTS},
-        extra_files=controller_files(),
+        functions=[replace(torque_spec(), precision=precision)], parameters={"joints": JOINTS},
+        extra_files=controller_files(precision=precision),
         extra_manifest={"controller": {
             "header": f"c/{NAME}_controller.h", "source": f"c/{NAME}_controller.c",
             "state_struct": f"{NAME}_state", "joints": JOINTS,
             "functions": [f"{NAME}_init", f"{NAME}_reset", f"{NAME}_step"],
-            "state_layout": [entry.replace("JOINTS", str(JOINTS)) for entry in STATE_LAYOUT],
+            "state_layout": [entry.replace("JOINTS", str(JOINTS)).replace("double", real)
+                             for entry in STATE_LAYOUT],
+            "precision": precision,
         }},
     )

@@ -4,6 +4,7 @@ Newton forward kinematics and the forward dynamics ``(q, v, tau) -> a`` rendered
 ``templates/c/motion_simulator_solve.{c,h}.jinja`` and, for CasADi, built on ``rootfinder``.
 """
 
+from dataclasses import replace
 from functools import lru_cache
 
 import casadi as ca
@@ -11,7 +12,8 @@ import sympy as sp
 
 from symrep.codegen.casadi_backend import casadi_function, serialized
 from symrep.codegen.emit import banner_context
-from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
+from symrep.codegen.function_spec import C_TYPE, FINITE_CHECK, SUFFIX, DomainCondition, FunctionSpec, Port
+from symrep.codegen.selection import select
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
@@ -28,6 +30,14 @@ SHARED = ("mass_matrix", "coriolis_matrix", "gravity", "dynamics", "inverse_dyna
 NEWTON_ITERATIONS = 12
 STEP_TOLERANCE = 1e-12       # rad, last Newton step
 RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
+# Single precision (float eps 1.2e-7): Newton's last step and residual settle at the rounding
+# level of the pose (~1e-7 rad) and of n^2 ~ 0.04 m^2 (~1e-8 m^2); the tolerances leave a margin.
+SINGLE_TOLERANCES = (1e-5, 1e-6)
+SUPPORTS_SINGLE = True
+SELECTABLE = True
+# Functions of the iterative solvers and what each needs (selection keeps the dependencies).
+DEPENDENCIES = {"forward_kinematics": ("loop_closure",),
+                "forward_dynamics": ("forward_kinematics", "forward_dynamics_at_pose")}
 
 
 def prefix_of(model):
@@ -170,11 +180,11 @@ def _fd_casadi(fk, at_pose, name):
     return ca.Function(name, [q, v, tau], [at_pose(q, pose, v, tau)], ["q", "v", "tau"], ["a"])
 
 
-def solver_entries(p):
+def solver_entries(p, precision="double", names=("forward_kinematics", "forward_dynamics")):
     """Manifest records of the iterative functions (ABI as in the generated header)."""
     vec = lambda name, unit, what: {"name": name, "shape": [2, 1], "layout": "vector[2]",  # noqa: E731
                                     "unit": unit, "description": what}
-    return [
+    entries = [
         {"name": f"{p}_forward_kinematics", "c_symbol": f"{p}_forward_kinematics",
          "header": f"c/{p}_solve.h", "casadi_file": f"casadi/{p}_forward_kinematics.casadi",
          "doc": f"Newton on the loop closure (3)-(5), {NEWTON_ITERATIONS} iterations, branch checked",
@@ -187,16 +197,25 @@ def solver_entries(p):
                     vec("tau", "N m", "motor torques")],
          "outputs": [vec("a", "rad/s^2", "motor accelerations")]},
     ]
+    return [dict(e, precision=precision) for e in entries if e["name"][len(p) + 1:] in names]
 
 
-def build_unit(model_ref):
+def build_unit(model_ref, precision="double", functions=None):
     """The motion simulator's two :class:`EmitUnit` objects: kinematics (``c/<p>.{c,h}``, with the
     iterative solvers ``c/<p>_solve.{c,h}`` rendered from their own templates) and the reduced
-    dynamics (``c/<p>_dynamics.{c,h}``, lowered with DAG-linear CSE, see ``FunctionSpec.cse``)."""
+    dynamics (``c/<p>_dynamics.{c,h}``, lowered with DAG-linear CSE, see ``FunctionSpec.cse``).
+
+    ``precision`` ("double" or "single") types every function; ``functions`` (short names such as
+    ``inverse_kinematics``, or None for all) selects what is emitted, with its dependencies."""
     model = load_model(model_ref)
     derived = derive_motion_simulator_dynamics(model)
-    specs = motion_simulator_functions(model)
     p = prefix_of(model)
+    all_specs = motion_simulator_functions(model)
+    solvers = tuple(DEPENDENCIES)
+    keep = select(p, [name[len(p) + 1:] for name in all_specs] + list(solvers), DEPENDENCIES, functions)
+    specs = {name: replace(s, precision=precision) for name, s in all_specs.items()
+             if name[len(p) + 1:] in keep}
+    solvers = tuple(name for name in solvers if name in keep)
     origin = origin_of(model)
     shared_names = {f"{p}_{name}" for name in SHARED}
     core = [s for name, s in specs.items() if name not in shared_names]
@@ -205,25 +224,47 @@ def build_unit(model_ref):
     dynamics = EmitUnit(name=f"{p}_dynamics", model=model.name, origin=origin,
                         description=f"{model.description}: dynamics (21) in the motor angles",
                         functions=shared, parameters=parameters)
-    casadi = {s.name: casadi_function(s) for s in specs.values()}
-    fk = _fk_casadi(casadi[f"{p}_loop_closure"], f"{p}_forward_kinematics")
-    fd = _fd_casadi(fk, casadi[f"{p}_forward_dynamics_at_pose"], f"{p}_forward_dynamics")
-    files = {f"casadi/{p}_forward_kinematics.casadi": serialized(fk),
-             f"casadi/{p}_forward_dynamics.casadi": serialized(fd)}
+    units = [u for u in (_kinematics_unit(model, p, origin, core, parameters, precision, solvers, specs),
+                         dynamics) if u.functions]
+    return units
+
+
+def _kinematics_unit(model, p, origin, core, parameters, precision, solvers, specs):
+    """The kinematics unit with the iterative solvers' C and CasADi files (those selected)."""
+    files = {}
+    if solvers:
+        casadi = {s.name: casadi_function(s) for s in specs.values()}
+        fk = _fk_casadi(casadi[f"{p}_loop_closure"], f"{p}_forward_kinematics")
+        files[f"casadi/{p}_forward_kinematics.casadi"] = serialized(fk)
+        if "forward_dynamics" in solvers:
+            fd = _fd_casadi(fk, casadi[f"{p}_forward_dynamics_at_pose"], f"{p}_forward_dynamics")
+            files[f"casadi/{p}_forward_dynamics.casadi"] = serialized(fd)
+        files.update(_solve_files(model, p, origin, precision, solvers))
+    return EmitUnit(
+        name=p, model=model.name, origin=origin, description=model.description, functions=core,
+        parameters=parameters, extra_files=files,
+        extra_manifest={"solvers": {"header": f"c/{p}_solve.h", "source": f"c/{p}_solve.c",
+                                    "functions": solver_entries(p, precision, solvers)}}
+        if solvers else {})
+
+
+def _solve_files(model, p, origin, precision, solvers):
+    """c/<p>_solve.{h,c} from their templates."""
+    single = precision == "single"
+    step_tol, residual_tol = SINGLE_TOLERANCES if single else (STEP_TOLERANCE, RESIDUAL_TOLERANCE)
+    suffix = SUFFIX[precision]
     solve = {"fk": f"{p}_forward_kinematics", "fd": f"{p}_forward_dynamics",
              "fd_at_pose": f"{p}_forward_dynamics_at_pose", "closure": f"{p}_loop_closure",
              "closure_header": f"{p}.h", "dynamics_header": f"{p}_dynamics.h", "header": f"{p}_solve.h",
              "guard": f"SYMREP_{p.upper()}_SOLVE_H", "iterations": NEWTON_ITERATIONS,
-             "step_tol": repr(STEP_TOLERANCE), "residual_tol": repr(RESIDUAL_TOLERANCE),
+             "step_tol": repr(step_tol) + suffix, "residual_tol": repr(residual_tol) + suffix,
              "branches": ", ".join(f"leg {i} {leg.branch:+d}" for i, leg in enumerate(model.legs, 1)),
-             "branch_values": ", ".join(f"{float(leg.branch):.1f}" for leg in model.legs)}
+             "branch_values": ", ".join(f"{float(leg.branch):.1f}{suffix}" for leg in model.legs),
+             "real": C_TYPE[precision], "mf": suffix, "solvers": solvers,
+             "finite": FINITE_CHECK[precision]}
+    files = {}
     files[f"c/{p}_solve.h"] = render("c/motion_simulator_solve.h.jinja", **solve,
                                      **banner_context(f"{p}_solve.h", origin))
     files[f"c/{p}_solve.c"] = render("c/motion_simulator_solve.c.jinja", **solve,
                                      **banner_context(f"{p}_solve.c", origin))
-    kinematics = EmitUnit(
-        name=p, model=model.name, origin=origin, description=model.description, functions=core,
-        parameters=parameters, extra_files=files,
-        extra_manifest={"solvers": {"header": f"c/{p}_solve.h", "source": f"c/{p}_solve.c",
-                                    "functions": solver_entries(p)}})
-    return [kinematics, dynamics]
+    return files

@@ -1,10 +1,12 @@
 """The generated functions of a serial-chain model: M, C, g, friction, inverse and forward dynamics."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import sympy as sp
 
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
+from symrep.codegen.selection import select
 from symrep.codegen.unit import EmitUnit
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model
@@ -13,6 +15,8 @@ _REPO = Path(__file__).resolve().parents[3]
 # Forward dynamics inverts M symbolically (adjugate / det); beyond this size that is the wrong
 # method (expression swell) and a numeric factorisation belongs in the caller.
 FORWARD_DYNAMICS_MAX_DOF = 3
+SUPPORTS_SINGLE = True
+SELECTABLE = True
 
 
 def origin_of(model):
@@ -65,12 +69,16 @@ def serial_chain_functions(derived, model_name):
     return specs
 
 
-def build_unit(model_ref):
-    """The :class:`EmitUnit` of a serial-chain model."""
+def build_unit(model_ref, precision="double", functions=None):
+    """The :class:`EmitUnit` of a serial-chain model, every function in ``precision``; ``functions``
+    (short names such as ``dynamics``, or None for all) selects what is emitted."""
     model = load_model(model_ref)
     derived = derive_serial_chain_dynamics(model)
+    specs = serial_chain_functions(derived, model.name)
+    short = [s.name[len(model.name) + 1:] for s in specs]
+    keep = select(model.name, short, {}, functions)
     return EmitUnit(
         name=model.name, model=model.name, origin=origin_of(model), description=model.description,
-        functions=serial_chain_functions(derived, model.name),
+        functions=[replace(s, precision=precision) for s, name in zip(specs, short) if name in keep],
         parameters=derived.parameters.as_dict(),
     )
