@@ -34,4 +34,15 @@ static inline int symrep_all_finite(const double *x, int n)
     return ok;
 }
 
+/* The same for single-precision (float) functions. */
+static inline int symrep_all_finite_float(const float *x, int n)
+{
+    int ok = 1;
+    int i;
+    for (i = 0; i < n; ++i) {
+        ok &= (x[i] - x[i] == 0.0f);
+    }
+    return ok;
+}
+
 #endif /* SYMREP_COMMON_H */
