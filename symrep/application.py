@@ -56,6 +56,9 @@ class Application:
         ``obligations() -> [Obligation]``: the paper's own claims (no model file needed).
     units : callable or None
         ``units() -> [EmitUnit]``: the application's own emission units (controllers, loops).
+    unit_precisions : tuple of str
+        Scalar types ``units`` can emit (``symrep emit --unit NAME --precision``); beyond double,
+        ``units`` takes ``precision=``.
     simulate : callable or None
         ``simulate(out_dir=None, params=None, progress=no_progress) -> dict``, the document of
         ``symrep simulate <cli_name>`` (see :mod:`symrep.cli.simulate`).
@@ -77,6 +80,7 @@ class Application:
     emitted_models: tuple = ()
     obligations: Callable | None = None
     units: Callable | None = None
+    unit_precisions: tuple = ("double",)
     simulate: Callable | None = None
     demo: tuple = ()
     aliases: tuple = ()

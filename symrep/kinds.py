@@ -29,12 +29,20 @@ class ModelKind:
         ``obligations(model_ref) -> [Obligation]``: the structural claims checked for any model.
     emission_units : callable
         ``emission_units(model_ref) -> EmitUnit | [EmitUnit]``: what ``symrep emit MODEL`` writes.
+        With ``precisions`` beyond double it also takes ``precision=``; when ``selectable``,
+        ``functions=`` (short names; :func:`symrep.codegen.selection.select`).
+    precisions : tuple of str
+        Scalar types its C can be emitted in (``symrep emit --precision``).
+    selectable : bool
+        Whether its functions can be selected (``symrep emit --functions``).
     """
 
     name: str
     describe: Callable
     obligations: Callable
     emission_units: Callable
+    precisions: tuple = ("double",)
+    selectable: bool = False
 
 
 # Imported lazily so that loading a model or starting the CLI does not derive anything.
@@ -65,14 +73,14 @@ def _lazy(loader, index):
     return call
 
 
-def _kind(name, loader):
-    return ModelKind(name, _lazy(loader, 0), _lazy(loader, 1), _lazy(loader, 2))
+def _kind(name, loader, **options):
+    return ModelKind(name, _lazy(loader, 0), _lazy(loader, 1), _lazy(loader, 2), **options)
 
 
 KINDS = {kind.name: kind for kind in (
-    _kind("serial_chain", _serial_chain),
+    _kind("serial_chain", _serial_chain, precisions=("double", "single"), selectable=True),
     _kind("nonlinear_class", _nonlinear_class),
-    _kind("motion_simulator", _motion_simulator),
+    _kind("motion_simulator", _motion_simulator, precisions=("double", "single"), selectable=True),
 )}
 
 
@@ -95,14 +103,19 @@ def kind_of(model_ref):
     return KINDS[model.kind]
 
 
-def emission_units(model_ref):
+def emission_units(model_ref, precision="double", functions=None):
     """The :class:`~symrep.codegen.unit.EmitUnit` list of one model, from its kind (what ``symrep
-    emit MODEL`` writes).
+    emit MODEL`` writes), in ``precision``, only ``functions`` (and what they call) when given.
 
     Raises
     ------
     ModelError
         If the model is invalid or symrep emits no C for its kind.
+    SymrepError
+        If the kind has no such precision or no function selection.
     """
-    built = kind_of(model_ref).emission_units(model_ref)
+    from symrep.codegen.selection import unit_options   # here: importing codegen loads SymPy
+    kind = kind_of(model_ref)
+    options = unit_options(f"model kind {kind.name}", precision, functions, kind.precisions, kind.selectable)
+    built = kind.emission_units(model_ref, **options)
     return list(built) if isinstance(built, (list, tuple)) else [built]

@@ -16,6 +16,7 @@ from symrep.apps import APPLICATIONS
 from symrep.cli.output import progress_bar, stderr
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import output_folder, read_tree
+from symrep.codegen.selection import unit_options
 from symrep.errors import SymrepError
 from symrep.kinds import emission_units
 
@@ -37,6 +38,12 @@ def register(subparsers):
     parser.add_argument("--force", action="store_true",
                         help="write into a non-empty folder that has no symrep manifest "
                         "(its files are kept; a name clash is still refused)")
+    parser.add_argument("--precision", choices=("double", "single"), default="double",
+                        help="scalar type of the emitted C: single = float ports, literals and "
+                        "sinf/cosf (serial_chain and motion_simulator models, --unit hinf_pid); default double")
+    parser.add_argument("--functions", metavar="F1,F2",
+                        help="with one MODEL: emit only these functions and what they call, "
+                        "e.g. inverse_kinematics,forward_dynamics")
     parser.add_argument("--check", action="store_true",
                         help="write nothing; exit 1 if the output folder differs from a fresh emit")
     parser.set_defaults(run=run)
@@ -48,9 +55,12 @@ def _application_units():
 
 def _selected(args):
     """``(count, build() -> [EmitUnit], renamed_from)`` for the arguments (nothing derived yet)."""
+    functions = _functions(args)
     if args.all:
         if args.models or args.unit:
             raise SymrepError("emit: --all emits the committed tree; give no MODEL or --unit with it")
+        if args.precision != "double":
+            raise SymrepError("emit: the committed tree is double; give --precision with a MODEL or --unit")
         return (len(committed_units(APPLICATIONS)), lambda: build_committed_units(APPLICATIONS),
                 renames(APPLICATIONS))
     if not args.models and not args.unit:
@@ -58,12 +68,26 @@ def _selected(args):
     apps = {app.name: app for app in APPLICATIONS}
 
     def build():
-        units = [u for ref in dict.fromkeys(args.models) for u in emission_units(ref)]
+        units = [u for ref in dict.fromkeys(args.models)
+                 for u in emission_units(ref, args.precision, functions)]
         for name in args.unit:
-            built = apps[name].units()
+            app = apps[name]
+            built = app.units(**unit_options(f"unit {name}", args.precision, None, app.unit_precisions))
             units.extend(built if isinstance(built, (list, tuple)) else [built])
         return units
     return len(args.models) + len(args.unit), build, None
+
+
+def _functions(args):
+    """The names of ``--functions`` (None without it), checked against the other arguments."""
+    if args.functions is None:
+        return None
+    if args.all or args.unit or len(args.models) != 1:
+        raise SymrepError("emit: --functions needs exactly one MODEL (and no --all or --unit)")
+    functions = [name.strip() for name in args.functions.split(",") if name.strip()]
+    if not functions:
+        raise SymrepError("emit: --functions: give at least one function name")
+    return functions
 
 
 def run(args):
@@ -89,7 +113,7 @@ def _check(out, files):
     existing = read_tree(out)
     expected = {k: (v.encode() if isinstance(v, str) else v) for k, v in files.items()}
     stale = sorted(k for k in expected if existing.get(k) != expected[k])
-    extra = sorted(k for k in existing if k not in expected and k.split("/", 1)[0] in ("c", "casadi"))
+    extra = sorted(k for k in existing if k not in expected and k.split("/", 1)[0] in ("c", "casadi", "target"))
     for path in stale:
         stderr.print(f"[red]stale:[/] {path}")
     for path in extra:

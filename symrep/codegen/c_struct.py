@@ -9,7 +9,7 @@ struct`` (template macro ``c_struct`` in ``templates/c/macros.jinja``), the mani
 from dataclasses import dataclass
 
 # C scalar types a field may have (pointers are written "double *")
-SCALARS = ("double", "int", "long", "double *")
+SCALARS = ("double", "float", "int", "long", "double *")
 
 
 @dataclass(frozen=True)

@@ -2,6 +2,7 @@
 
 from symrep import __version__
 from symrep.codegen.backend import BACKENDS, C, banner_context
+from symrep.codegen.cortex_m4_files import target_files
 from symrep.codegen.manifest import manifest_text
 from symrep.codegen.status import STATUSES
 from symrep.codegen.templates import render
@@ -31,6 +32,7 @@ def render_tree(units, progress=None, renamed_from=None):
         "Makefile": render("make/Makefile.jinja", version=__version__),
         "symrep.pc": render("make/symrep.pc.jinja", version=__version__),
     }
+    files.update(target_files())
     units_lowered = []
     for unit in units:
         unit_files, lowered = render_unit(unit)

@@ -9,7 +9,8 @@ from symrep.codegen.status import raise_for_status, status_name
 from symrep.errors import SymrepError
 from symrep.runtime.native import GENERATED, load_library, manifest
 
-_SCALARS = {"double": ctypes.c_double, "int": ctypes.c_int, "long": ctypes.c_long,
+_SCALARS = {"double": ctypes.c_double, "float": ctypes.c_float, "int": ctypes.c_int,
+            "long": ctypes.c_long,
             "double *": ctypes.POINTER(ctypes.c_double)}
 DOUBLE_P = ctypes.POINTER(ctypes.c_double)
 

@@ -25,6 +25,7 @@ APPLICATION = Application(
     docs="docs/apps/hinf_pid.md",
     obligations=lazy("symrep.apps.hinf_pid.obligations", "obligations"),
     units=lazy("symrep.apps.hinf_pid.units", "build_unit"),
+    unit_precisions=("double", "single"),
     simulate=lazy("symrep.apps.hinf_pid.reproduction", "simulate"),
     demo=(DemoStep("H-infinity PID: gain studies, Tables 1-2",
                    lazy("symrep.apps.hinf_pid.reproduction", "demo_rows")),),

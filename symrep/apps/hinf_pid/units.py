@@ -9,11 +9,13 @@
   :class:`symrep.control.hinf_pid.law.HinfPid`.
 """
 
+from dataclasses import replace
+
 import sympy as sp
 
 from symrep import __version__
 from symrep.codegen.c_struct import CStruct, Dim, Field
-from symrep.codegen.function_spec import FunctionSpec, Port
+from symrep.codegen.function_spec import C_TYPE, FINITE_CHECK, SUFFIX, FunctionSpec, Port
 from symrep.codegen.status import BY_NAME
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
@@ -23,6 +25,15 @@ from symrep.control.hinf_pid import symbolic as hs
 NAME = "hinf_pid"
 JOINTS = 2          # the motion simulator's actuated joints theta_11, theta_12
 ORIGIN = "Hong (2007) eq. (27), (35) (symrep/control/hinf_pid/symbolic.py)"
+# Gain bounds of hinf_pid_controller.h per precision and the numbers of the finiteness argument
+# written there: with every gain and signal <= gain_max, |tau_u| < tau < the type's largest value.
+GAIN_BOUNDS = {
+    "double": {"gain_max": "1e100", "gamma_min": "1e-50", "s": "3e200", "sum": "2e100", "tau": "6e300",
+               "limit": "DBL_MAX (1.8e308)", "kp2": "1e200", "rounding": ""},
+    "single": {"gain_max": "1e10", "gamma_min": "1e-5", "s": "3e20", "sum": "2e10", "tau": "6.1e30",
+               "limit": "FLT_MAX (3.4e38)", "kp2": "1e20",
+               "rounding": " up to the rounding of 1e-5f, 1e-7 relative"},
+}
 
 
 def derived_torque(n):
@@ -60,28 +71,31 @@ def torque_spec(n=JOINTS):
         (Port("tau", real(tau), "N m", "joint torques, unsaturated"),))
 
 
-def state_struct(n=JOINTS):
-    """The caller-owned controller state, declared once (header, manifest, ctypes mirror)."""
+def state_struct(n=JOINTS, precision="double"):
+    """The caller-owned controller state, declared once (header, manifest, ctypes mirror); its
+    reals are ``float`` in single precision."""
+    real = C_TYPE[precision]
     joints = Dim(f"{NAME.upper()}_JOINTS", n)
     return CStruct(f"{NAME}_state", (
-        Field("k", "double", (joints,), "diagonal of K, N m s/rad, > 0"),
-        Field("kp", "double", (joints,), "diagonal of K_P, 1/s, > 0"),
-        Field("ki", "double", (joints,), "diagonal of K_I, 1/s^2, > 0, kp^2 > 2 ki"),
-        Field("gamma", "double", (), "L2 gain, sqrt(rad/(N m s)), > 0"),
-        Field("tau_max", "double", (joints,), "torque limits, N m, > 0 (unused when saturate == 0)"),
+        Field("k", real, (joints,), "diagonal of K, N m s/rad, > 0"),
+        Field("kp", real, (joints,), "diagonal of K_P, 1/s, > 0"),
+        Field("ki", real, (joints,), "diagonal of K_I, 1/s^2, > 0, kp^2 > 2 ki"),
+        Field("gamma", real, (), "L2 gain, sqrt(rad/(N m s)), > 0"),
+        Field("tau_max", real, (joints,), "torque limits, N m, > 0 (unused when saturate == 0)"),
         Field("saturate", "int", (), "1: clamp tau to +-tau_max with anti-windup; 0: no limits"),
-        Field("z", "double", (joints,), "integral of e, rad s"),
+        Field("z", real, (joints,), "integral of e, rad s"),
     ))
 
 
-def controller_files(n=JOINTS):
+def controller_files(n=JOINTS, precision="double"):
     """``{"c/hinf_pid_controller.h": ..., "c/hinf_pid_controller.c": ...}`` from the templates."""
     prefix = NAME
-    context = {"state": state_struct(n),
+    context = {"state": state_struct(n, precision), "bounds": GAIN_BOUNDS[precision],
         "prefix": prefix, "macro": prefix.upper(), "joints": n, "law_header": f"{NAME}.h",
         "header": f"{prefix}_controller.h", "guard": f"SYMREP_{prefix.upper()}_CONTROLLER_H",
         "torque": f"{NAME}_torque", "origin": ORIGIN, "version": __version__, "op_count": None,
         "status": {name: name for name in BY_NAME},
+        "real": C_TYPE[precision], "mf": SUFFIX[precision], "finite": FINITE_CHECK[precision],
     }
     return {
         f"c/{prefix}_controller.h": render("c/hinf_pid.h.jinja", filename=f"{prefix}_controller.h",
@@ -106,20 +120,21 @@ def controller_calls(n=JOINTS):
     ]
 
 
-def build_unit():
-    """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters)."""
-    state = state_struct()
+def build_unit(precision="double"):
+    """The :class:`EmitUnit` ``hinf_pid`` (no model file: gains are run-time parameters), its law
+    and controller in ``precision`` ("double" or "single")."""
+    state = state_struct(precision=precision)
     return EmitUnit(
         name=NAME, model="hinf_pid", origin=ORIGIN,
         description="Inverse-optimal H-infinity PID (35) of Hong (2007); gains are arguments.",
-        functions=[torque_spec()], parameters={"joints": JOINTS},
-        extra_files=controller_files(),
+        functions=[replace(torque_spec(), precision=precision)], parameters={"joints": JOINTS},
+        extra_files=controller_files(precision=precision),
         extra_manifest={"controller": {
             "header": f"c/{NAME}_controller.h", "source": f"c/{NAME}_controller.c",
             "state_struct": state.name, "joints": JOINTS,
             "functions": [f"{NAME}_init", f"{NAME}_reset", f"{NAME}_step"],
             "state_layout": state.layout(), "structs": [state.manifest()],
             "sizes": {state.name: f"{state.name}_size"},
-            "calls": controller_calls(),
+            "calls": controller_calls(), "precision": precision,
         }},
     )
