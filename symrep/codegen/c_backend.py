@@ -11,7 +11,7 @@ import sympy as sp
 from sympy.codegen.rewriting import create_expand_pow_optimization, optimize
 from sympy.printing.c import C99CodePrinter
 
-from symrep.codegen.op_count import _EXPANDED_POWER_LIMIT, op_count
+from symrep.codegen.op_count import _EXPANDED_POWER_LIMIT, op_count, op_split
 
 _expand_small_powers = create_expand_pow_optimization(_EXPANDED_POWER_LIMIT)
 
@@ -45,6 +45,7 @@ class LoweredFunction:
     conditions: list         # [(code, status name, message)]
     results: list            # code of each output element, ABI order
     op_count: int
+    op_split: dict           # {"mul": .., "add": .., "other": ..}, summing to op_count
 
     @property
     def name(self):
@@ -65,9 +66,13 @@ def lower(spec):
     constants = {sp.pi: sp.Float(sp.pi, 17), sp.E: sp.Float(sp.E, 17)}
     condition_exprs = [sp.sympify(c.expr).xreplace(constants) for c in spec.conditions]
     outputs = [sp.sympify(e).xreplace(constants) for e in spec.output_expressions()]
-    options = ({"optimizations": "basic", "order": "canonical"} if spec.cse == "full"
-               else {"optimizations": None, "order": "none"})   # see FunctionSpec.cse
-    replacements, reduced = sp.cse(condition_exprs + outputs, symbols=sp.numbered_symbols("t"), **options)
+    if spec.cse == "none":        # a straight-line program: its definitions are the temporaries
+        replacements = [(s, sp.sympify(e).xreplace(constants)) for s, e in spec.definitions]
+        reduced = condition_exprs + outputs
+    else:
+        options = ({"optimizations": "basic", "order": "canonical"} if spec.cse == "full"
+                   else {"optimizations": None, "order": "none"})   # see FunctionSpec.cse
+        replacements, reduced = sp.cse(condition_exprs + outputs, symbols=sp.numbered_symbols("t"), **options)
     printer = _PortPrinter(names)
 
     def code(expr):
@@ -75,10 +80,12 @@ def lower(spec):
 
     temporaries = [(str(sym), code(value)) for sym, value in replacements]
     ops = sum(op_count(value) for _, value in replacements) + sum(op_count(e) for e in reduced)
+    split = op_split([value for _, value in replacements] + list(reduced))
     conditions = []
     for cond, expr in zip(spec.conditions, reduced[:len(condition_exprs)]):
         relation = ">" if cond.strict else ">="
         conditions.append((f"{code(expr)} {relation} 0", cond.status, cond.message))
     ops += len(conditions)
+    split["other"] += len(conditions)
     results = [code(e) for e in reduced[len(condition_exprs):]]
-    return LoweredFunction(spec, temporaries, conditions, results, ops)
+    return LoweredFunction(spec, temporaries, conditions, results, ops, split)

@@ -108,6 +108,8 @@ def casadi_function(spec):
                 mapping[port.value[r, c]] = sx[r, c]
         inputs.append(sx)
     translate = SympyToCasadi(mapping)
+    for symbol, expr in spec.definitions:     # straight-line program, in order
+        translate._memo[symbol] = translate(expr)
     outputs = []
     for port in spec.outputs:
         rows, cols = port.shape

@@ -119,11 +119,16 @@ class FunctionSpec:
         In ABI order.
     conditions : tuple of DomainCondition
         Checked after the inputs are known finite, before anything is written.
-    cse : {"full", "dag"}
+    definitions : tuple of (Symbol, Expr)
+        A straight-line program (:class:`~symrep.mechanics.straight_line.Program`) evaluated in
+        order before the outputs; outputs and conditions may use its symbols. Its symbols are
+        named ``t<digits>`` and are printed as they are (such specs use ``cse="none"``).
+    cse : {"full", "dag", "none"}
         How the C backend eliminates common subexpressions. ``"full"`` (default) runs SymPy's
         "basic" pre-optimisation and canonical ordering: best for expression *trees*. ``"dag"``
         skips both, which walk every occurrence of every shared subtree: for expressions that are
         small DAGs but huge trees (dynamics reduced through a loop closure) it is linear in the DAG.
+        ``"none"``: no elimination; the definitions already share every repeated subexpression.
     """
 
     name: str
@@ -133,12 +138,15 @@ class FunctionSpec:
     outputs: tuple
     conditions: tuple = field(default=())
     cse: str = "full"
+    definitions: tuple = field(default=())
 
     def __post_init__(self):
         if not _IDENTIFIER.match(self.name):
             raise ValueError(f"function name {self.name!r} must be a C identifier")
-        if self.cse not in ("full", "dag"):
-            raise ValueError(f"{self.name}: cse must be 'full' or 'dag', got {self.cse!r}")
+        if self.cse not in ("full", "dag", "none"):
+            raise ValueError(f"{self.name}: cse must be 'full', 'dag' or 'none', got {self.cse!r}")
+        if self.definitions and self.cse != "none":
+            raise ValueError(f"{self.name}: a spec with definitions must use cse='none'")
         names = [p.name for p in self.inputs + self.outputs]
         if len(set(names)) != len(names):
             raise ValueError(f"{self.name}: port names must be unique, got {names}")
@@ -146,6 +154,12 @@ class FunctionSpec:
         for symbol in self.input_symbols():
             if not isinstance(symbol, sp.Symbol):
                 raise ValueError(f"{self.name}: inputs must be matrices of symbols")
+        for symbol, expr in self.definitions:
+            free = _symbols_in([expr])
+            if not free <= known:
+                raise ValueError(f"{self.name}: definition {symbol} depends on unbound symbols "
+                                 f"{sorted(map(str, free - known))}")
+            known.add(symbol)
         for port in self.outputs:
             free = _symbols_in(port.flat())
             if not free <= known:

@@ -23,7 +23,7 @@ def function_entry(unit, lowered):
         "doc": spec.doc, "inputs": [_port(p) for p in spec.inputs],
         "outputs": [_port(p) for p in spec.outputs],
         "conditions": [{"status": c.status, "message": c.message} for c in spec.conditions],
-        "op_count": lowered.op_count,
+        "op_count": lowered.op_count, "op_split": lowered.op_split,
     }
 
 

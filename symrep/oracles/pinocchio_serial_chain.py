@@ -5,35 +5,45 @@ import pinocchio as pin
 
 
 def pinocchio_model(model):
-    """``pin.Model`` of a :class:`~symrep.models.serial_chain.SerialChain`: one revolute joint per
-    entry, placed at ``origin_xyz`` in its parent, carrying its link's inertia."""
+    """``pin.Model`` of a :class:`~symrep.models.serial_chain.SerialChain`: one revolute or
+    prismatic joint per entry, placed at ``(origin_rotation, origin_xyz)`` in its parent, carrying
+    its link's inertia, with the drive's armature; one frame per ``[[frames]]`` entry (and the tip)."""
     pmodel = pin.Model()
     pmodel.name = model.name
     pmodel.gravity = pin.Motion(np.array(model.gravity), np.zeros(3))
     parent = 0
     for joint in model.joints:
-        placement = pin.SE3(np.eye(3), np.array(joint.origin_xyz))
-        joint_model = pin.JointModelRevoluteUnaligned(np.array(joint.axis))
+        placement = pin.SE3(np.array(joint.origin_rotation), np.array(joint.origin_xyz))
+        joint_model = (pin.JointModelPrismaticUnaligned if joint.prismatic
+                       else pin.JointModelRevoluteUnaligned)(np.array(joint.axis))
         parent = pmodel.addJoint(parent, joint_model, placement, joint.name)
         link = joint.link
         inertia = pin.Inertia(link.mass, np.array(link.com), np.array(link.inertia))
         pmodel.appendBodyToJoint(parent, inertia, pin.SE3.Identity())
+        pmodel.armature[pmodel.idx_vs[parent]] = joint.armature
+    for frame in model.frames or (model.tip,):
+        joint_id = frame.joint + 1
+        parent_frame = pmodel.getFrameId(model.joints[frame.joint].name)
+        pmodel.addFrame(pin.Frame(frame.name, joint_id, parent_frame,
+                                  pin.SE3(np.array(frame.origin_rotation), np.array(frame.origin_xyz)),
+                                  pin.FrameType.OP_FRAME))
     return pmodel
 
 
 def friction(model, v):
-    """Coulomb + viscous friction torque (pinocchio has no friction model of its own)."""
-    return np.array([j.friction.coulomb * np.sign(vi) + j.friction.viscous * vi
-                     for j, vi in zip(model.joints, v)])
+    """Coulomb (asymmetric levels) + viscous friction torque (pinocchio has no such model)."""
+    return np.array([(j.friction.coulomb if vi > 0 else -j.friction.coulomb_negative if vi < 0 else 0.0)
+                     + j.friction.viscous * vi for j, vi in zip(model.joints, v)])
 
 
 class PinocchioDynamics:
-    """M, C, g and inverse dynamics of a serial chain, computed by pinocchio's algorithms."""
+    """M, C, g, inverse/forward dynamics and tip kinematics of a serial chain, by pinocchio."""
 
     def __init__(self, model):
         self.model = pinocchio_model(model)
         self.data = self.model.createData()
         self._source = model
+        self.tip_frame = self.model.getFrameId(model.tip.name)
 
     def M(self, q):
         """CRBA, symmetrised (pinocchio fills the upper triangle)."""
@@ -49,8 +59,12 @@ class PinocchioDynamics:
         """``computeGeneralizedGravity``."""
         return pin.computeGeneralizedGravity(self.model, self.data, np.asarray(q, float)).copy()
 
+    def bias(self, q, v):
+        """``nonLinearEffects``: C(q, v) v + g(q)."""
+        return pin.nonLinearEffects(self.model, self.data, np.asarray(q, float), np.asarray(v, float)).copy()
+
     def inverse_dynamics(self, q, v, a):
-        """RNEA plus the model's friction."""
+        """RNEA (armature included) plus the model's friction."""
         tau = pin.rnea(self.model, self.data, np.asarray(q, float), np.asarray(v, float),
                        np.asarray(a, float)).copy()
         return tau + friction(self._source, v)
@@ -59,3 +73,22 @@ class PinocchioDynamics:
         """ABA with friction moved to the torque side."""
         return pin.aba(self.model, self.data, np.asarray(q, float), np.asarray(v, float),
                        np.asarray(tau, float) - friction(self._source, v)).copy()
+
+    def rnea_derivatives(self, q, v, a):
+        """``computeRNEADerivatives``: (d tau/dq, d tau/dv), viscous friction added to d tau/dv."""
+        dq, dv, _ = pin.computeRNEADerivatives(self.model, self.data, np.asarray(q, float),
+                                               np.asarray(v, float), np.asarray(a, float))
+        return dq.copy(), dv.copy() + np.diag([j.friction.viscous for j in self._source.joints])
+
+    def tip_placement(self, q):
+        """World placement of the tip frame: (R 3x3, p 3)."""
+        pin.framesForwardKinematics(self.model, self.data, np.asarray(q, float))
+        placement = self.data.oMf[self.tip_frame]
+        return placement.rotation.copy(), placement.translation.copy()
+
+    def tip_jacobian(self, q):
+        """``getFrameJacobian`` of the tip in LOCAL_WORLD_ALIGNED (rows: linear, angular)."""
+        pin.computeJointJacobians(self.model, self.data, np.asarray(q, float))
+        pin.updateFramePlacements(self.model, self.data)
+        return pin.getFrameJacobian(self.model, self.data, self.tip_frame,
+                                    pin.ReferenceFrame.LOCAL_WORLD_ALIGNED).copy()
