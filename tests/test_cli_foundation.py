@@ -53,7 +53,7 @@ def test_bad_model_is_a_clear_error_and_emit_writes_nothing(capsys, tmp_path):
     bad.write_text((DATA_DIR / "scara.toml").read_text().replace("mass = 6.5225", "mass = -1.0"))
     out_dir = tmp_path / "out"
     code, _, err = run(capsys, "emit", "--unit", "scara", "--model", f"scara={bad}", "--out", str(out_dir))
-    assert code == 2 and "joints[0].link.mass" in err and "> 0" in err
+    assert code == 2 and "joints[0].link.mass" in err and ">= 0" in err
     assert not out_dir.exists()
     code, _, err = run(capsys, "derive", str(tmp_path / "missing.toml"))
     assert code == 2 and "existing .toml file" in err

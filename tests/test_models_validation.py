@@ -36,8 +36,7 @@ def test_a_user_path_loads_like_a_shipped_name(tmp_path):
 
 
 @pytest.mark.parametrize("old, new, field, rule", [
-    ("mass = 6.5225", "mass = -6.5225", "joints[0].link.mass", "> 0"),
-    ("mass = 6.5225", "mass = 0.0", "joints[0].link.mass", "> 0"),
+    ("mass = 6.5225", "mass = -6.5225", "joints[0].link.mass", ">= 0"),
     ("mass = 2.0458", "mass = nan", "joints[1].link.mass", "finite"),
     ("mass = 2.0458", "mass = inf", "joints[1].link.mass", "finite"),
     ("mass = 2.0458", 'mass = "heavy"', "joints[1].link.mass", "finite number"),
@@ -50,12 +49,10 @@ def test_a_user_path_loads_like_a_shipped_name(tmp_path):
      "[[0.0058, 0.001, 0.0], [0.0, 0.0058, 0.0], [0.0, 0.0, 0.0116]]", "joints[1].link.inertia", "symmetric"),
     ("[[0.0058, 0.0, 0.0], [0.0, 0.0058, 0.0], [0.0, 0.0, 0.0116]]",
      "[[0.0058, 0.0, 0.0], [0.0, -0.0058, 0.0], [0.0, 0.0, 0.0116]]", "joints[1].link.inertia",
-     "positive definite"),
-    ("[[0.0058, 0.0, 0.0], [0.0, 0.0058, 0.0], [0.0, 0.0, 0.0116]]",
-     "[[0.001, 0.0, 0.0], [0.0, 0.001, 0.0], [0.0, 0.0, 0.0116]]", "joints[1].link.inertia", "triangle"),
+     "positive semi-definite"),
     ('axis = [0.0, 0.0, 1.0]\n  [joints.link]\n  mass = 2.0458',
      'axis = [0.0, 0.0, 2.0]\n  [joints.link]\n  mass = 2.0458', "joints[1].axis", "unit vector"),
-    ('type = "revolute"', 'type = "prismatic"', "joints[0].type", "'revolute'"),
+    ('type = "revolute"', 'type = "spherical"', "joints[0].type", "'prismatic'"),
     ('name = "theta2"', 'name = "theta1"', "joints[].name", "unique"),
     ('kind = "serial_chain"', 'kind = "tensegrity"', "model.kind", "must be one of"),
     ("gravity = [0.0, 0.0, 0.0]", "gravity = [0.0, 0.0]", "model.gravity", "list of 3"),
@@ -67,6 +64,29 @@ def test_each_invalid_field_is_named_with_its_rule(tmp_path, old, new, field, ru
     message = str(info.value)
     assert info.value.field == field, message
     assert rule in message and str(path) in message
+
+
+def test_what_physics_allows_is_accepted_and_the_triangle_inequality_only_warned(tmp_path):
+    """Zero mass, a PSD (singular) inertia: valid; principal moments violating the triangle
+    inequality: a warning with the numbers, not a refusal."""
+    massless = write_variant(tmp_path, "mass = 6.5225", "mass = 0.0")
+    assert load_model(massless).joints[0].link.mass == 0.0
+    thin = write_variant(tmp_path, "[[0.0058, 0.0, 0.0], [0.0, 0.0058, 0.0], [0.0, 0.0, 0.0116]]",
+                         "[[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0116]]")
+    with pytest.warns(UserWarning, match=r"triangle inequality \(0 \+ 0 < 0.0116\)"):
+        assert load_model(thin).joints[1].link.inertia[2][2] == 0.0116
+
+
+def test_only_a_singular_mass_matrix_is_refused_naming_the_joint(tmp_path):
+    """The last link massless and without inertia about its (vertical) axis: M(q) is singular."""
+    text = SCARA_TEXT.replace("mass = 2.0458", "mass = 0.0").replace(
+        "[[0.0058, 0.0, 0.0], [0.0, 0.0058, 0.0], [0.0, 0.0, 0.0116]]",
+        "[[0.0058, 0.0, 0.0], [0.0, 0.0058, 0.0], [0.0, 0.0, 0.0]]")
+    path = tmp_path / "singular.toml"
+    path.write_text(text)
+    with pytest.raises(ModelError) as info:
+        load_model(path)
+    assert info.value.field == "joints[1]" and "'theta2'" in str(info.value) and "singular" in str(info.value)
 
 
 @pytest.mark.parametrize("removed, field", [

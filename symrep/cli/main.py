@@ -17,6 +17,7 @@ COMMAND_MODULES = [
     "symrep.cli.zpetc",
     "symrep.cli.assumptions",
     "symrep.cli.kinematics",
+    "symrep.cli.import_robot",
 ]
 
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from symrep.errors import ModelError
 from symrep.mechanics.parameters import ParameterTable
 from symrep.mechanics.rotations import axis_angle
 
@@ -46,6 +47,12 @@ def _exact(value):
 
 def symbolic_serial_chain(model):
     """Symbolic forward kinematics of a :class:`~symrep.models.serial_chain.SerialChain`."""
+    for i, joint in enumerate(model.joints):
+        if not joint.world_aligned or joint.armature or not joint.friction.symmetric:
+            raise ModelError(f"joints[{i}]", "the symbolic-parameter Lagrangian derivation needs revolute joints "
+                             "with no placement rotation, no armature and symmetric Coulomb friction; this "
+                             "model is derived with numeric parameters by symrep.codegen.units.serial_robot",
+                             joint.name, model.path)
     params = ParameterTable()
     n = model.nq
     q = sp.Matrix(sp.symbols(f"q1:{n + 1}", real=True))

@@ -32,9 +32,10 @@ def resolve_model_path(name_or_path):
         If it is neither a shipped model nor a readable ``.toml`` file.
     """
     candidate = Path(name_or_path)
-    if candidate.suffix == ".toml" or candidate.exists():
+    if candidate.suffix in (".toml", ".urdf") or candidate.exists():
         if not candidate.is_file():
-            raise ModelError("model", "must be a shipped model name or an existing .toml file", str(name_or_path))
+            raise ModelError("model", "must be a shipped model name or an existing .toml file "
+                             "(or .urdf)", str(name_or_path))
         return candidate
     shipped = DATA_DIR / f"{name_or_path}.toml"
     if shipped.is_file():
@@ -58,13 +59,18 @@ def load_model(name_or_path):
     Parameters
     ----------
     name_or_path : str or Path
-        A shipped model name (see :func:`available_models`) or a path to a TOML file.
+        A shipped model name (see :func:`available_models`), a path to a TOML file, or a path
+        to a URDF file (imported with the defaults of :func:`symrep.models.urdf_import.urdf_document`).
 
     Returns
     -------
     object
         The validated model description, e.g. :class:`symrep.models.serial_chain.SerialChain`.
     """
+    if Path(name_or_path).suffix == ".urdf":     # a URDF is a serial chain read by pinocchio
+        from symrep.models.urdf_import import load_urdf
+
+        return load_urdf(resolve_model_path(name_or_path))
     document, path = read_document(name_or_path)
     model = document.get("model")
     if not isinstance(model, dict):

@@ -42,7 +42,7 @@ class PinocchioDynamics:
     def __init__(self, model):
         self.model = pinocchio_model(model)
         self.data = self.model.createData()
-        self._source = model
+        self._source = self.source = model
         self.tip_frame = self.model.getFrameId(model.tip.name)
 
     def M(self, q):

@@ -2,7 +2,8 @@
 
 Three evaluations of each quantity: the generated C (ctypes), the saved CasADi function and
 pinocchio (rnea, crba, computeGeneralizedGravity, nonLinearEffects, computeCoriolisMatrix, aba,
-computeRNEADerivatives, frame placement, getFrameJacobian) on a model built from the same file.
+computeRNEADerivatives, frame placement, getFrameJacobian) on a model built from the same file;
+friction, which pinocchio does not model, against :func:`~symrep.oracles.pinocchio_serial_chain.friction`.
 Errors are norm-relative, ``max |x - ref| / max(max |ref|, scale)``, with ``scale`` the size of the
 terms the quantity is a sum of where it can cancel to ~0 while its terms do not: ``max|M| max|v|``
 for C(q, v) (see :mod:`symrep.oracles.cross_check`) and ``max|M| (1 + max|v|^2)`` for
@@ -16,7 +17,7 @@ import numpy as np
 
 from symrep.codegen.native import NativeFunction
 from symrep.oracles.cross_check import random_states, relative_error
-from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
+from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics, friction
 
 QUANTITIES = ("inverse_dynamics", "mass_matrix", "gravity", "bias", "coriolis_matrix", "forward_dynamics",
               "tip_placement", "tip_jacobian", "inverse_dynamics_derivatives", "friction")
@@ -34,7 +35,8 @@ def _references(oracle, q, v, x):
         "tip_placement": lambda: list(oracle.tip_placement(q)),
         "tip_jacobian": lambda: [oracle.tip_jacobian(q)],
         "inverse_dynamics_derivatives": lambda: list(oracle.rnea_derivatives(q, v, x)),
-        "friction": lambda: [oracle.inverse_dynamics(q, v, np.zeros_like(v)) - oracle.bias(q, v)],
+        # pinocchio has no friction model: the oracle module's own formula
+        "friction": lambda: [friction(oracle.source, v)],
     }
 
 
