@@ -36,6 +36,8 @@ class LinkFrame:
     coulomb_negative: float
     viscous: float
     A: np.ndarray            # original joint frame <- z-aligned frame
+    com: np.ndarray = None   # c (m), this frame
+    inertia_com: np.ndarray = None  # inertia about the CoM (kg m^2), this frame
 
 
 @dataclass(frozen=True)
@@ -83,11 +85,12 @@ def robot_from_chain(chain):
         link = joint.link
         c = A.T @ np.array(link.com)
         Ic = A.T @ np.array(link.inertia) @ A
+        Ic = (Ic + Ic.T) / 2      # exactly symmetric (rounding of the product is not)
         J = Ic + link.mass * (float(c @ c) * np.eye(3) - np.outer(c, c))
         friction = joint.friction
         links.append(LinkFrame(joint.name, joint.prismatic, R, p, link.mass, link.mass * c, J,
                                joint.armature, friction.coulomb, friction.coulomb_negative,
-                               friction.viscous, A))
+                               friction.viscous, A, c, Ic))
         aligned.append(A)
         previous_A = A
     tip = chain.tip

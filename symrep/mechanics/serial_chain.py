@@ -45,6 +45,17 @@ def _exact(value):
     return sp.nsimplify(value, rational=True)
 
 
+# Beyond this many joints the symbolic-parameter Lagrangian (and its proofs) is the wrong method:
+# expression swell; such chains are derived with numbers folded (symrep.codegen.units.serial_robot).
+SYMBOLIC_MAX_DOF = 3
+
+
+def symbolic_parameters_supported(model):
+    """True when the symbolic-parameter Lagrangian route handles ``model`` (and is cheap)."""
+    return model.nq <= SYMBOLIC_MAX_DOF and all(
+        j.world_aligned and not j.armature and j.friction.symmetric for j in model.joints)
+
+
 def symbolic_serial_chain(model):
     """Symbolic forward kinematics of a :class:`~symrep.models.serial_chain.SerialChain`."""
     for i, joint in enumerate(model.joints):

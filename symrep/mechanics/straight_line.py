@@ -18,7 +18,10 @@ import sympy as sp
 
 
 def constant(value):
-    """A numeric parameter as an exact 0 / +-1 / small integer, or a 17-digit Float."""
+    """A numeric parameter as an exact 0 / +-1 / small integer, or a 17-digit Float (an exact
+    SymPy Rational is kept as it is)."""
+    if isinstance(value, sp.Basic) and value.is_Rational:
+        return value
     value = float(value)
     if value == int(value) and abs(value) <= 16:
         return sp.Integer(int(value))

@@ -141,7 +141,7 @@ def _friction(table, path, source):
     return Friction(coulomb=value("coulomb"), viscous=viscous)
 
 
-def _exact_principal_minors(tensor):
+def exact_principal_minors(tensor):
     """Every principal minor of ``tensor`` computed exactly from its binary floats."""
     A = [[Fraction(x) for x in row] for row in tensor]
     det2 = [A[i][i] * A[j][j] - A[i][j] * A[j][i] for i, j in ((0, 1), (0, 2), (1, 2))]
@@ -164,7 +164,7 @@ def inertia_psd(value, path, source=None):
     tensor = np.array(rows)
     if not np.array_equal(tensor, tensor.T):
         raise ModelError(path, "must be symmetric", rows, source)
-    if any(minor < 0 for minor in _exact_principal_minors(rows)):
+    if any(minor < 0 for minor in exact_principal_minors(rows)):
         raise ModelError(path, "must be positive semi-definite (all principal moments >= 0)", rows, source)
     a, b, c = np.linalg.eigvalsh(tensor)
     if a + b < c * (1 - 1e-12):
@@ -233,8 +233,9 @@ def _joint(jt, path, source, placement=None, link_transform=None):
         axis = (0.0, 0.0, 1.0)
     if link_transform is not None:       # link data given in another frame (standard DH)
         R, p = link_transform[:3, :3], link_transform[:3, 3]
+        rotated = R @ np.array(link.inertia) @ R.T
         link = Link(link.mass, tuple(float(x) for x in R @ np.array(link.com) + p),
-                    _rotation_tuple(R @ np.array(link.inertia) @ R.T))
+                    _rotation_tuple((rotated + rotated.T) / 2))
     armature, gear = _drive(jt.get("drive"), f"{path}.drive", source)
     return RevoluteJoint(
         name=fields.text(fields.require(jt, "name", f"{path}.name", source), f"{path}.name", source),

@@ -3,7 +3,9 @@
 Status vocabulary (also the JSON of ``symrep check --json``):
 
 ``proved``               the claim holds: its residual is exactly zero / its certificate checks.
-``refuted``              the claim fails: the residual is not zero (reported).
+``refuted``              the claim fails: the residual is not zero / an exact counterexample (reported).
+``undecided``            neither: the reason is given (certificate not found, or the claim was only
+                         checked exactly at finitely many points, which is evidence, not proof).
 ``refuted-as-expected``  an erratum: the paper's printed claim, known wrong, confirmed wrong;
                          a companion obligation proves the corrected statement.
 ``error``                the check could not decide (exception, or an erratum that unexpectedly held).
@@ -14,16 +16,21 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 PROVED, REFUTED, REFUTED_AS_EXPECTED, ERROR = "proved", "refuted", "refuted-as-expected", "error"
+UNDECIDED = "undecided"
 PASSING = (PROVED, REFUTED_AS_EXPECTED)
 
 
 @dataclass(frozen=True)
 class Verdict:
-    """Outcome of one exact check: ``holds`` and, when it does not, the residual left over."""
+    """Outcome of one exact check: ``holds`` and, when it does not, the residual left over.
+
+    ``decided=False`` means the check neither proved nor refuted the claim (``detail`` says why).
+    """
 
     holds: bool
     residual: str = "0"
     detail: str = ""
+    decided: bool = True
 
 
 @dataclass(frozen=True)
@@ -83,6 +90,8 @@ def discharge(obligation):
     if obligation.erratum:
         status = REFUTED_AS_EXPECTED if not verdict.holds else ERROR
         detail = verdict.detail if not verdict.holds else "printed claim was expected false but holds"
+    elif not verdict.decided:
+        status, detail = UNDECIDED, verdict.detail
     else:
         status, detail = (PROVED if verdict.holds else REFUTED), verdict.detail
     return ObligationResult(obligation.name, obligation.model, status, seconds, obligation.statement,

@@ -6,6 +6,7 @@ import sympy as sp
 
 from symrep.mechanics.lagrangian import mass_matrix_derivative
 from symrep.mechanics.rnea import rnea
+from symrep.mechanics.serial_chain import symbolic_parameters_supported
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model
 from symrep.proofs.exact import positivity_certificate, zero_residual
@@ -37,7 +38,9 @@ def check_positive_definite(M):
     for k, minor in enumerate(trailing_principal_minors(M), start=1):
         verdict = positivity_certificate(minor)
         if not verdict.holds:
-            return Verdict(False, verdict.residual, f"trailing minor {k}: {verdict.detail}")
+            # No certificate is not a counterexample: the minor may still be positive everywhere.
+            return Verdict(False, verdict.residual, f"certificate not found: trailing minor {k}: "
+                           f"{verdict.detail}", decided=False)
     return Verdict(True, "0", f"{M.shape[0]} trailing principal minors certified positive")
 
 
@@ -48,8 +51,17 @@ def check_skew_symmetry(dynamics):
 
 
 def obligations(model_ref):
-    """The serial-chain obligations for one model (a shipped name or a TOML path)."""
-    name = load_model(model_ref).name
+    """The serial-chain obligations for one model (a shipped name or a TOML path).
+
+    Chains the symbolic-parameter route does not handle (long, tilted, prismatic, with drives)
+    get the numeric-parameter obligations of :mod:`symrep.proofs.serial_robot`.
+    """
+    model = load_model(model_ref)
+    if not symbolic_parameters_supported(model):
+        from symrep.proofs import serial_robot
+
+        return serial_robot.obligations(model_ref)
+    name = model.name
 
     def lagrangian_vs_rnea():
         derived = _derived(model_ref)
