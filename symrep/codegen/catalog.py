@@ -2,6 +2,11 @@
 
 import importlib
 
+from symrep.errors import SymrepError
+
+# Model ref of a unit that has no default model: emitted only with --model LABEL=FILE, never by --all.
+USER_MODEL = "<user model>"
+
 # (unit label, module exposing build_unit(model_ref) or build_unit(), model ref or None);
 # build_unit returns one EmitUnit or a list of them (one C file pair each).
 UNITS = [
@@ -10,6 +15,8 @@ UNITS = [
     ("seed002", "symrep.codegen.units.seed002_controller", "seed002_pendulum"),
     ("hinf_pid", "symrep.codegen.units.hinf_pid", None),
     ("seed000", "symrep.codegen.units.seed000_controller", "scara"),
+    # any serial robot (TOML, URDF or a shipped name), numbers folded: --model robot=FILE
+    ("robot", "symrep.codegen.units.serial_robot", USER_MODEL),
 ]
 
 
@@ -25,8 +32,12 @@ def build_units(labels=None, model_overrides=None):
     for label, module, model_ref in UNITS:
         if labels is not None and label not in labels:
             continue
-        builder = importlib.import_module(module).build_unit
         ref = overrides.get(label, model_ref)
+        if ref is USER_MODEL:
+            if labels is None:
+                continue
+            raise SymrepError(f"emit: unit {label!r} needs a model: --model {label}=FILE (TOML or URDF)")
+        builder = importlib.import_module(module).build_unit
         built = builder(ref) if ref is not None else builder()
         units.extend(built if isinstance(built, (list, tuple)) else [built])
     return units

@@ -33,9 +33,15 @@ def derive_serial_chain_dynamics(model):
 
 def describe(model_ref, numeric=False):
     """Quantities printed by ``symrep derive``: ``({name: expr}, {parameter: value})``."""
+    from symrep.mechanics.serial_chain import symbolic_parameters_supported
     from symrep.models import load_model
 
-    derived = derive_serial_chain_dynamics(load_model(model_ref))
+    model = load_model(model_ref)
+    if not symbolic_parameters_supported(model):    # numbers folded: see the serial-robot unit
+        from symrep.codegen.units.serial_robot import describe_robot
+
+        return describe_robot(model)
+    derived = derive_serial_chain_dynamics(model)
     shown = derived.parameters.substitute if numeric else (lambda e: e)
     dyn = derived.dynamics
     quantities = {"M(q)": shown(dyn.M), "C(q, v)": shown(dyn.C), "g(q)": shown(dyn.g),

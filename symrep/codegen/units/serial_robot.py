@@ -141,3 +141,25 @@ def build_unit(model_ref):
     robot = robot_from_chain(model)
     return EmitUnit(name=model.name, model=model.name, origin=origin_of(model), description=model.description,
                     functions=serial_robot_functions(robot, model.name), parameters={})
+
+
+def describe_robot(model):
+    """What ``symrep derive`` prints for a robot: each function's operation split, the gravity
+    program, and the numbers folded into the code."""
+    from symrep.codegen.c_backend import lower
+
+    robot = robot_from_chain(model)
+    specs = serial_robot_functions(robot, model.name)
+    rows = []
+    for spec in specs:
+        split = lower(spec).op_split
+        rows.append([sp.Symbol(spec.name[len(model.name) + 1:].replace("_", "-")), split["mul"], split["add"], split["other"]])
+    gravity = next(s for s in specs if s.name.endswith("_gravity"))
+    program = [sp.Eq(symbol, expr) for symbol, expr in gravity.definitions]
+    program += [sp.Eq(sp.Symbol(f"g{k + 1}"), e) for k, e in enumerate(gravity.outputs[0].flat())]
+    parameters = {}
+    for joint in model.joints:
+        parameters[f"{joint.name}.mass"] = joint.link.mass
+        parameters[f"{joint.name}.armature"] = joint.armature
+    return ({"operations (function, mul, add, other)": sp.Matrix(rows),
+             "g(q) as a straight-line program": sp.Matrix(program)}, parameters)
