@@ -155,11 +155,11 @@ def describe_robot(model):
         split = lower(spec).op_split
         rows.append([sp.Symbol(spec.name[len(model.name) + 1:].replace("_", "-")), split["mul"], split["add"], split["other"]])
     gravity = next(s for s in specs if s.name.endswith("_gravity"))
-    program = [sp.Eq(symbol, expr) for symbol, expr in gravity.definitions]
-    program += [sp.Eq(sp.Symbol(f"g{k + 1}"), e) for k, e in enumerate(gravity.outputs[0].flat())]
+    program = [[symbol, expr] for symbol, expr in gravity.definitions]
+    program += [[sp.Symbol(f"g{k + 1}"), e] for k, e in enumerate(gravity.outputs[0].flat())]
     parameters = {}
     for joint in model.joints:
         parameters[f"{joint.name}.mass"] = joint.link.mass
         parameters[f"{joint.name}.armature"] = joint.armature
     return ({"operations (function, mul, add, other)": sp.Matrix(rows),
-             "g(q) as a straight-line program": sp.Matrix(program)}, parameters)
+             "g(q) as a straight-line program (name, value)": sp.Matrix(program)}, parameters)
