@@ -3,6 +3,7 @@
 import argparse
 import importlib
 import sys
+import warnings
 
 from symrep import __version__
 from symrep.errors import SymrepError
@@ -33,8 +34,14 @@ def build_parser():
     return parser
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """Warnings as one line, ``symrep: warning: ...`` (no source location: they are about inputs)."""
+    print(f"symrep: warning: {message}", file=sys.stderr if file is None else file)
+
+
 def main(argv=None):
     """Parse ``argv`` and run the verb; returns the process exit code."""
+    warnings.showwarning = _show_warning
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
