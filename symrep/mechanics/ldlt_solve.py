@@ -13,13 +13,14 @@ def ldlt_solve(program, M, b):
     """``(x, pivots)`` with ``M x = b`` (M: n x n nested list, b: list), as program expressions."""
     n = len(b)
     L = [[sp.Integer(0)] * n for _ in range(n)]
+    LD = [[sp.Integer(0)] * n for _ in range(n)]     # L_ik D_k, each product formed once
     D, inverse = [None] * n, [None] * n
     for j in range(n):
-        D[j] = program.let(M[j][j] - sum((L[j][k] ** 2 * D[k] for k in range(j)), sp.Integer(0)))
+        D[j] = program.let(M[j][j] - sum((L[j][k] * LD[j][k] for k in range(j)), sp.Integer(0)))
         inverse[j] = program.let(1 / D[j])
         for i in range(j + 1, n):
-            L[i][j] = program.let((M[i][j] - sum((L[i][k] * L[j][k] * D[k] for k in range(j)), sp.Integer(0)))
-                                  * inverse[j])
+            LD[i][j] = program.let(M[i][j] - sum((L[i][k] * LD[j][k] for k in range(j)), sp.Integer(0)))
+            L[i][j] = program.let(LD[i][j] * inverse[j])
     y = [None] * n
     for i in range(n):
         y[i] = program.let(b[i] - sum((L[i][k] * y[k] for k in range(i)), sp.Integer(0)))
