@@ -61,8 +61,8 @@ def symbolic_serial_chain(model):
     for i, joint in enumerate(model.joints):
         if not joint.world_aligned or joint.armature or not joint.friction.symmetric:
             raise ModelError(f"joints[{i}]", "the symbolic-parameter Lagrangian derivation needs revolute joints "
-                             "with no placement rotation, no armature and symmetric Coulomb friction; this "
-                             "model is derived with numeric parameters by symrep.codegen.units.serial_robot",
+                             "with no placement rotation, no armature and symmetric Coulomb friction; emit this "
+                             "model with numbers folded: symrep emit --unit robot --model robot=FILE",
                              joint.name, model.path)
     params = ParameterTable()
     n = model.nq
