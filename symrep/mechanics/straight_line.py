@@ -90,12 +90,14 @@ class Program:
             d output along the seeded direction; ``sign`` is differentiated as 0 (almost everywhere).
         """
         tangents = dict(seeds)
+        # d sin(q) = cos(q) dq: reuse the program's sin/cos values rather than calling them again
+        known = {e: s for e, s in self._by_expr.items() if isinstance(e, (sp.sin, sp.cos))}
 
         def derivative(expr):
             terms = [expr.diff(s) * tangents[s] for s in expr.free_symbols if s in tangents]
             if not terms:
                 return sp.Integer(0)
-            return sp.Add(*terms).replace(sp.DiracDelta, lambda *args: sp.Integer(0))
+            return sp.Add(*terms).replace(sp.DiracDelta, lambda *args: sp.Integer(0)).xreplace(known)
 
         for symbol, expr in self.needed(outputs):
             d = derivative(expr)
