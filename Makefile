@@ -29,6 +29,7 @@ check: $(VENV)/.installed
 
 bench: $(VENV)/.installed
 	$(BIN)/python bench/bench_dynamics.py
+	$(BIN)/python bench/bench_serial_robots.py
 
 clean-venv:
 	rm -rf $(VENV)
