@@ -39,8 +39,10 @@ class ModelKind:
 
 # Imported lazily so that loading a model or starting the CLI does not derive anything.
 def _serial_chain():
+    # Both routes of a serial chain (symbolic parameters, or numbers folded for long, tilted,
+    # prismatic or driven chains) dispatch on the model inside these functions.
     from symrep.codegen.units.serial_chain import build_unit
-    from symrep.mechanics.serial_chain_dynamics import describe
+    from symrep.codegen.units.serial_robot import describe
     from symrep.proofs.serial_chain import obligations
     return describe, obligations, build_unit
 

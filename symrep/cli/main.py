@@ -9,6 +9,7 @@ never a traceback.
 import argparse
 import importlib
 import sys
+import warnings
 
 from symrep import __version__
 from symrep.errors import DomainError, SymrepError
@@ -25,6 +26,7 @@ COMMAND_MODULES = [
     "symrep.cli.zpetc",
     "symrep.cli.assumptions",
     "symrep.cli.kinematics",
+    "symrep.cli.import_robot",
 ]
 
 
@@ -74,8 +76,14 @@ def _fail(lines, code):
     return code
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """Warnings as one line, ``symrep: warning: ...`` (no source location: they are about inputs)."""
+    print("symrep: warning: " + " ".join(str(message).split()), file=sys.stderr if file is None else file)
+
+
 def main(argv=None):
     """Parse ``argv`` and run the verb; returns the process exit code (see the module docstring)."""
+    warnings.showwarning = _show_warning
     try:
         parser = build_parser()
         args = parser.parse_args(argv)   # usage errors: argparse prints one line and exits 2

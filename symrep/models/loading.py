@@ -38,6 +38,7 @@ def available_models():
 
 
 MAX_FILE_BYTES = 1_000_000   # a model file is small; a larger one is refused before parsing
+MODEL_SUFFIXES = (".toml", ".urdf")   # a URDF is read by pinocchio (symrep.models.urdf_import)
 
 
 def resolve_model_path(name_or_path):
@@ -51,19 +52,19 @@ def resolve_model_path(name_or_path):
     shown = str(name_or_path)[:200]
     try:
         candidate = Path(name_or_path)
-        given = candidate.suffix == ".toml" or candidate.exists()
+        given = candidate.suffix in MODEL_SUFFIXES or candidate.exists()
         shipped = None if given else shipped_model_files().get(str(name_or_path))
         found = candidate.is_file() if given else shipped is not None
     except (OSError, ValueError, TypeError) as exc:   # NUL in the name, name too long, ...
-        raise ModelError("model", f"must be a shipped model name or a readable .toml file "
+        raise ModelError("model", f"must be a shipped model name or a readable .toml or .urdf file "
                          f"({type(exc).__name__})", shown) from None
     if given and not found:
-        raise ModelError("model", "must be a shipped model name or an existing .toml file", shown)
+        raise ModelError("model", "must be a shipped model name or an existing .toml file (or .urdf)", shown)
     if given:
         return candidate
     if found:
         return shipped
-    raise ModelError("model", f"must be one of {available_models()} or a path to a .toml file", shown)
+    raise ModelError("model", f"must be one of {available_models()} or a path to a .toml or .urdf file", shown)
 
 
 def read_document(name_or_path):
@@ -123,7 +124,8 @@ def load_model(name_or_path):
     Parameters
     ----------
     name_or_path : str or Path
-        A shipped model name (see :func:`available_models`) or a path to a TOML file.
+        A shipped model name (see :func:`available_models`), a path to a TOML file, or a path
+        to a URDF file (imported with the defaults of :func:`symrep.models.urdf_import.urdf_document`).
 
     Returns
     -------
@@ -135,5 +137,10 @@ def load_model(name_or_path):
     ModelError
         For any problem of the file (never another exception); ``errors`` lists them all.
     """
-    document, path = read_document(name_or_path)
+    path = resolve_model_path(name_or_path)
+    if path.suffix == ".urdf":     # a URDF is a serial chain read by pinocchio
+        from symrep.models.urdf_import import load_urdf
+
+        return load_urdf(path)
+    document, path = read_document(path)
     return parse_document(document, path)

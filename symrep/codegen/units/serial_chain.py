@@ -6,6 +6,7 @@ import sympy as sp
 
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.unit import EmitUnit
+from symrep.mechanics.serial_chain import symbolic_parameters_supported
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model
 
@@ -66,8 +67,14 @@ def serial_chain_functions(derived, model_name):
 
 
 def build_unit(model_ref):
-    """The :class:`EmitUnit` of a serial-chain model."""
+    """The :class:`EmitUnit` of a serial-chain model: symbolic parameters when the Lagrangian route
+    handles the chain (:func:`~symrep.mechanics.serial_chain.symbolic_parameters_supported`), else
+    the serial-robot unit (numbers folded, :mod:`symrep.codegen.units.serial_robot`)."""
     model = load_model(model_ref)
+    if not symbolic_parameters_supported(model):
+        from symrep.codegen.units import serial_robot
+
+        return serial_robot.build_unit(model_ref)
     derived = derive_serial_chain_dynamics(model)
     return EmitUnit(
         name=model.name, model=model.name, origin=origin_of(model), description=model.description,
