@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from symrep.errors import ModelError
 from symrep.mechanics.parameters import ParameterTable
 from symrep.mechanics.rotations import axis_angle
 
@@ -44,8 +45,25 @@ def _exact(value):
     return sp.nsimplify(value, rational=True)
 
 
+# Beyond this many joints the symbolic-parameter Lagrangian (and its proofs) is the wrong method:
+# expression swell; such chains are derived with numbers folded (symrep.codegen.units.serial_robot).
+SYMBOLIC_MAX_DOF = 3
+
+
+def symbolic_parameters_supported(model):
+    """True when the symbolic-parameter Lagrangian route handles ``model`` (and is cheap)."""
+    return model.nq <= SYMBOLIC_MAX_DOF and all(
+        j.world_aligned and not j.armature and j.friction.symmetric for j in model.joints)
+
+
 def symbolic_serial_chain(model):
     """Symbolic forward kinematics of a :class:`~symrep.models.serial_chain.SerialChain`."""
+    for i, joint in enumerate(model.joints):
+        if not joint.world_aligned or joint.armature or not joint.friction.symmetric:
+            raise ModelError(f"joints[{i}]", "the symbolic-parameter Lagrangian derivation needs revolute joints "
+                             "with no placement rotation, no armature and symmetric Coulomb friction; "
+                             "`symrep emit FILE` derives this model with numbers folded instead",
+                             joint.name, model.path)
     params = ParameterTable()
     n = model.nq
     q = sp.Matrix(sp.symbols(f"q1:{n + 1}", real=True))

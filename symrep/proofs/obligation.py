@@ -3,11 +3,14 @@
 Status vocabulary (also the JSON of ``symrep check --json``):
 
 ``proved``               the claim holds: its residual is exactly zero / its certificate checks.
-``refuted``              the claim fails: the residual is not zero (reported).
+``refuted``              the claim fails: the residual is not zero / an exact counterexample (reported).
+``undecided``            neither proved nor refuted, with the reason: the certificate was not found,
+                         the claim was only checked exactly at finitely many (rational) points, which
+                         is evidence, not proof (``Verdict(decided=False)``), or the check did not
+                         finish within its time budget (detail "time budget: ...").
 ``refuted-as-expected``  an erratum: the paper's printed claim, known wrong, confirmed wrong;
                          a companion obligation proves the corrected statement.
 ``error``                the check could not decide (exception, or an erratum that unexpectedly held).
-``undecided``            the check did not finish within its time budget (detail "time budget: ...").
 
 Time budget: :func:`discharge` runs a check under :func:`time_budget` when given one (``symrep
 check`` gives :data:`DEFAULT_BUDGET` seconds unless ``--budget``).
@@ -84,11 +87,15 @@ def time_budget(seconds):
 
 @dataclass(frozen=True)
 class Verdict:
-    """Outcome of one exact check: ``holds`` and, when it does not, the residual left over."""
+    """Outcome of one exact check: ``holds`` and, when it does not, the residual left over.
+
+    ``decided=False`` means the check neither proved nor refuted the claim (``detail`` says why).
+    """
 
     holds: bool
     residual: str = "0"
     detail: str = ""
+    decided: bool = True
 
 
 @dataclass(frozen=True)
@@ -153,6 +160,8 @@ def discharge(obligation, budget=None):
     if obligation.erratum:
         status = REFUTED_AS_EXPECTED if not verdict.holds else ERROR
         detail = verdict.detail if not verdict.holds else "printed claim was expected false but holds"
+    elif not verdict.decided:
+        status, detail = UNDECIDED, verdict.detail
     else:
         status, detail = (PROVED if verdict.holds else REFUTED), verdict.detail
     return ObligationResult(obligation.name, obligation.model, status, seconds, obligation.statement,

@@ -8,6 +8,8 @@ import sympy as sp
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.selection import select
 from symrep.codegen.unit import EmitUnit
+from symrep.errors import SymrepError
+from symrep.mechanics.serial_chain import symbolic_parameters_supported
 from symrep.mechanics.serial_chain_dynamics import derive_serial_chain_dynamics
 from symrep.models import load_model
 
@@ -69,8 +71,19 @@ def serial_chain_functions(derived, model_name):
 
 def build_unit(model_ref, precision="double", functions=None):
     """The :class:`EmitUnit` of a serial-chain model, every function in ``precision``; ``functions``
-    (short names such as ``dynamics``, or None for all) selects what is emitted."""
+    (short names such as ``dynamics``, or None for all) selects what is emitted. Symbolic
+    parameters when the Lagrangian route handles the chain
+    (:func:`~symrep.mechanics.serial_chain.symbolic_parameters_supported`), else the serial-robot
+    unit (numbers folded, :mod:`symrep.codegen.units.serial_robot`; double, all functions)."""
     model = load_model(model_ref)
+    if not symbolic_parameters_supported(model):
+        from symrep.codegen.units import serial_robot
+
+        if precision != "double" or functions is not None:
+            raise SymrepError(f"{model.name}: a serial robot (numbers folded) is emitted in double "
+                              "precision with all its functions; --precision and --functions "
+                              "apply to symbolic-parameter chains")
+        return serial_robot.build_unit(model_ref)
     derived = derive_serial_chain_dynamics(model)
     specs = serial_chain_functions(derived, model.name)
     short = [s.name[len(model.name) + 1:] for s in specs]
