@@ -13,9 +13,10 @@ def _parsers():
     from symrep.models.serial_chain import parse_serial_chain
     from symrep.models.nonlinear_class import parse_nonlinear_class
     from symrep.models.motion_simulator import parse_motion_simulator
+    from symrep.models.platform_mechanism import parse_platform_mechanism
 
     return {"serial_chain": parse_serial_chain, "nonlinear_class": parse_nonlinear_class,
-            "motion_simulator": parse_motion_simulator}
+            "motion_simulator": parse_motion_simulator, "platform_mechanism": parse_platform_mechanism}
 
 
 def available_models():

@@ -1,0 +1,177 @@
+"""Generated functions of a platform mechanism: closed-form IK with per-leg reachability checks,
+the loop closure with A = df/dpose and B = df/dq, the inverse Jacobian (FunctionSpecs through the
+core backends), and the damped-Newton forward kinematics and forward Jacobian rendered from
+``templates/c/platform_solve.{c,h}.jinja`` (CasADi: the same Newton unrolled, see
+:func:`forward_kinematics_casadi`)."""
+
+from functools import lru_cache
+
+import casadi as ca
+import sympy as sp
+
+from symrep.codegen.casadi_backend import casadi_function, serialized
+from symrep.codegen.emit import banner_context
+from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
+from symrep.codegen.templates import render
+from symrep.codegen.unit import EmitUnit
+from symrep.kinematics.platform_closure import symbolic_platform
+from symrep.models import load_model
+from symrep.models.platform_mechanism import CONVENTIONS
+
+NEWTON_ITERATIONS = 30       # cap; a warm start converges in 3-5
+STEP_TOLERANCE = 1e-10       # m or rad: the step after which the error is ~K 1e-20 (quadratic)
+RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
+MAX_STEP = 0.25              # m or rad, damping bound of one Newton step
+
+
+def pose_port(sim):
+    names = ", ".join(str(s) for s in sim.pose)
+    return Port("pose", sim.pose, "m, rad", f"free pose coordinates ({names})")
+
+
+def actuator_port(model, sim):
+    units = ", ".join(("rad" if leg.type == "RSS" else "m") for leg in model.legs)
+    return Port("q", sim.q, "rad or m", f"actuators, crank angle (RSS) or length (UPS/SPS) per leg: ({units})")
+
+
+@lru_cache(maxsize=None)
+def platform_functions(model):
+    """FunctionSpecs ``{name: spec}`` of the kinematics of ``model`` (numbers substituted)."""
+    sim = symbolic_platform(model)
+    p = model.name
+    pose_in, q_in = pose_port(sim), actuator_port(model, sim)
+    conditions = tuple(DomainCondition(expr, status, message, strict)
+                       for leg in sim.legs for expr, status, strict, message in leg.conditions)
+    specs = {}
+    # CSE mode (FunctionSpec.cse): SymPy's "basic" pre-pass costs 4-10 s a function on RSS trees
+    # for at most ~10 % fewer operations, and nothing on the IK; it is kept where it is cheap.
+    heavy = any(leg.type == "RSS" for leg in model.legs)
+
+    def add(name, doc, inputs, outputs, conds=()):
+        cse = "dag" if heavy or name == "inverse_kinematics" else "full"
+        specs[f"{p}_{name}"] = FunctionSpec(f"{p}_{name}", model.name, doc, inputs, outputs, conds, cse)
+
+    add("inverse_kinematics",
+        "Closed-form inverse kinematics per leg: UPS/SPS length |C_i - A_i|; RSS crank angle solving "
+        "a cos theta + b sin theta = c on the model branch; reachability (stroke, a^2 + b^2 >= c^2) and "
+        "leg singularities checked per leg first.",
+        (pose_in,), (Port("q_out", sp.Matrix([leg.ik for leg in sim.legs]), "rad or m",
+                          "actuator values, same order and units as the input q of the other functions"),),
+        conditions)
+    A, B = sim.A, sim.B
+    add("loop_closure",
+        "Loop closure f_i(pose, q_i) = 0 per leg (m^2), A = df/dpose, B = df/dq (diagonal): the FK solves "
+        "f = 0 for the pose; det A = 0 is the parallel singularity, B_ii = 0 a leg singularity.",
+        (pose_in, q_in),
+        (Port("f", sim.closure, "m^2", "loop-closure residual per leg"),
+         Port("A", A, "m^2 per pose unit", "df/dpose"), Port("B", B, "m^2 per actuator unit", "df/dq")))
+    n = len(sim.legs)
+    J_ik = sp.Matrix(n, n, lambda i, j: -A[i, j] / B[i, i])
+    measures = []
+    for leg in sim.legs:
+        if leg.type == "RSS":
+            # |sin| of the angle between the crank tip's path and the rod: |B_ii| / (2 r s) at closure.
+            measures.append(sp.Abs(B[leg.index - 1, leg.index - 1]) / (2 * leg.crank * leg.rod))
+        else:
+            measures.append(sp.Integer(1))   # a prismatic actuator moves along its leg: never singular
+    add("inverse_jacobian",
+        "Inverse Jacobian q' = J_ik pose' = -B^-1 A pose' (from A pose' + B q' = 0) and the per-leg "
+        "singularity measures in [0, 1] (0: leg singularity).",
+        (pose_in, q_in),
+        (Port("J_ik", J_ik, "actuator unit per pose unit", "dq/dpose = -B^-1 A"),
+         Port("leg_measure", sp.Matrix(measures), "1",
+              "RSS: |B_ii| / (2 r s), |sin| of the crank-path/rod angle; UPS/SPS: 1")),
+        tuple(DomainCondition(B[i, i] ** 2, "SYMREP_ERR_SINGULAR", f"B_{i + 1}{i + 1} != 0 (leg {i + 1} singular)",
+                              True) for i in range(n)))
+    return specs
+
+
+def forward_kinematics_casadi(closure, model, name):
+    """CasADi FK ``(q, guess) -> (pose, info)``: the C algorithm (damped Newton, fixed cap) unrolled.
+
+    Unlike C it cannot return early: it runs all iterations (a converged Newton step is ~0).
+    """
+    n = len(model.legs)
+    q, guess = ca.MX.sym("q", n), ca.MX.sym("guess", n)
+    x, done = guess, ca.MX(0)
+    for _ in range(NEWTON_ITERATIONS):
+        f, A, _ = closure(x, q)
+        dx = ca.solve(A, f)
+        step = ca.mmax(ca.fabs(dx))
+        scale = ca.if_else(step > MAX_STEP, MAX_STEP / step, 1.0)
+        x = ca.if_else(done, x, x - scale * dx)
+        done = ca.logic_or(done, step <= STEP_TOLERANCE)
+    f, _, _ = closure(x, q)
+    return ca.Function(name, [q, guess], [x, ca.mmax(ca.fabs(f))], ["q", "guess"], ["pose", "residual"])
+
+
+def rootfinder_casadi(closure, model, name):
+    """CasADi ``rootfinder`` (Newton) on the same closure: ``(q, guess) -> pose`` (the FK baseline)."""
+    n = len(model.legs)
+    pose, q = ca.SX.sym("pose", n), ca.SX.sym("q", n)
+    residual = ca.Function("residual", [pose, q], [closure(pose, q)[0]])
+    solver = ca.rootfinder(f"{name}_newton", "newton", residual,
+                           {"abstol": 1e-13, "abstolStep": 1e-14, "max_iter": NEWTON_ITERATIONS,
+                            "error_on_fail": False})
+    q_mx, guess = ca.MX.sym("q", n), ca.MX.sym("guess", n)
+    return ca.Function(name, [q_mx, guess], [solver(guess, q_mx)], ["q", "guess"], ["pose"])
+
+
+def _solve_context(model, sim):
+    p = model.name
+    limits = [(1, leg.stroke) if leg.type != "RSS" else (0, (0.0, 0.0)) for leg in model.legs]
+    return {
+        "model": model.name, "n": len(model.legs), "fk": f"{p}_forward_kinematics", "fj": f"{p}_forward_jacobian",
+        "closure": f"{p}_loop_closure", "closure_header": f"{p}.h", "header": f"{p}_solve.h",
+        "guard": f"SYMREP_{p.upper()}_SOLVE_H", "iterations": NEWTON_ITERATIONS,
+        "step_tol": repr(STEP_TOLERANCE), "residual_tol": repr(RESIDUAL_TOLERANCE), "max_step": repr(MAX_STEP),
+        "pose_names": ", ".join(str(s) for s in sim.pose), "convention": CONVENTIONS[model.convention],
+        "actuator_names": ", ".join(f"{leg.name} ({'crank angle, rad' if leg.type == 'RSS' else 'length, m'})"
+                                    for leg in model.legs),
+        "branches": ", ".join(f"{leg.name} {leg.branch:+d}" for leg in model.legs if leg.type == "RSS") or "none",
+        "branch_values": ", ".join(f"{float(getattr(leg, 'branch', 0)):.1f}" for leg in model.legs),
+        "limited_values": ", ".join(str(flag) for flag, _ in limits),
+        "low_values": ", ".join(repr(float(lim[0])) for _, lim in limits),
+        "high_values": ", ".join(repr(float(lim[1])) for _, lim in limits),
+    }
+
+
+def solver_entries(model):
+    """Manifest records of the template functions (same stateless ABI as the generated header)."""
+    p, n = model.name, len(model.legs)
+    vec = lambda name, size, unit, what: {"name": name, "shape": [size, 1], "layout": f"vector[{size}]",  # noqa: E731
+                                          "unit": unit, "description": what}
+    return [
+        {"name": f"{p}_forward_kinematics", "c_symbol": f"{p}_forward_kinematics", "header": f"c/{p}_solve.h",
+         "casadi_file": f"casadi/{p}_forward_kinematics.casadi",
+         "doc": f"damped Newton on the loop closure, at most {NEWTON_ITERATIONS} iterations, branch checked",
+         "inputs": [vec("q", n, "rad or m", "actuators"), vec("guess", n, "m, rad", "starting pose")],
+         "outputs": [vec("pose", n, "m, rad", "pose"), vec("info", 2, "1, m^2", "(iterations, max |f|)")]},
+        {"name": f"{p}_forward_jacobian", "c_symbol": f"{p}_forward_jacobian", "header": f"c/{p}_solve.h",
+         "doc": "J_fk = -A^-1 B and the Hadamard ratio of A",
+         "inputs": [vec("pose", n, "m, rad", "pose"), vec("q", n, "rad or m", "actuators")],
+         "outputs": [{"name": "J_fk", "shape": [n, n], "layout": f"row-major {n}x{n}", "unit": "pose/actuator",
+                      "description": "dpose/dq"}, vec("measure", 1, "1", "|det A| / prod |A_i.|")]},
+    ]
+
+
+def build_unit(model_ref):
+    """The :class:`EmitUnit` of a platform mechanism: ``c/<name>.{c,h}`` (IK, closure, inverse
+    Jacobian) plus ``c/<name>_solve.{c,h}`` (FK, forward Jacobian) and the CasADi FK."""
+    model = load_model(model_ref)
+    sim = symbolic_platform(model)
+    specs = platform_functions(model)
+    origin = f"model {model.name} ({model.path})"
+    context = _solve_context(model, sim)
+    closure = casadi_function(specs[f"{model.name}_loop_closure"])
+    fk = forward_kinematics_casadi(closure, model, f"{model.name}_forward_kinematics")
+    files = {f"casadi/{model.name}_forward_kinematics.casadi": serialized(fk),
+             f"c/{model.name}_solve.h": render("c/platform_solve.h.jinja", **context,
+                                               **banner_context(f"{model.name}_solve.h", origin)),
+             f"c/{model.name}_solve.c": render("c/platform_solve.c.jinja", **context,
+                                               **banner_context(f"{model.name}_solve.c", origin))}
+    return EmitUnit(name=model.name, model=model.name, origin=origin, description=model.description,
+                    functions=list(specs.values()), parameters={}, extra_files=files,
+                    extra_manifest={"solvers": {"header": f"c/{model.name}_solve.h",
+                                                "source": f"c/{model.name}_solve.c",
+                                                "functions": solver_entries(model)}})

@@ -1,0 +1,164 @@
+"""Obligations of a platform mechanism (:mod:`symrep.models.platform_mechanism`).
+
+* Per leg type, generically (symbols for the geometry): the closed-form IK substituted into the
+  loop closure leaves an exactly-zero residual (UPS/SPS; RSS on each branch and with each leg's
+  reporting centre), by :func:`symrep.proofs.radicals.zero_with_radicals`.
+* Per RSS leg with an exactly orthonormal motor frame: the motor-frame closure is the geometric
+  one ``|C - B(theta)|^2 - s^2`` (exact; a frame given by floats is orthonormal to rounding only,
+  and this obligation is then not generated).
+* Over the model's declared pose box, by interval arithmetic (:mod:`symrep.proofs.interval_box`):
+  every leg's reachability condition holds strictly (``box_reachable``), and the closure is
+  regular, det A != 0 with the IK's actuator values (``closure_regular_on_box``).
+* Hong's simulator: the platform-kind closure equals the closure of the ``motion_simulator`` kind
+  row by row, exactly (``closure_equals_motion_simulator``).
+"""
+
+from functools import lru_cache
+
+import sympy as sp
+
+from symrep.kinematics.leg_types import prismatic_leg, rotary_leg
+from symrep.kinematics.platform_closure import motor_frame, symbolic_platform
+from symrep.models import load_model
+from symrep.proofs.exact import zero_residual
+from symrep.proofs.interval_box import certify_positive, certify_regular
+from symrep.proofs.obligation import Obligation, Verdict
+from symrep.proofs.radicals import zero_with_radicals
+
+MAX_BOXES = 6000
+
+
+class Undecided(RuntimeError):
+    """The check could not decide (reported as status ``error`` with the reason)."""
+
+
+def check_prismatic_ik():
+    """UPS/SPS: ``l = sqrt(d.d)`` substituted into ``d.d - l^2`` is 0."""
+    g = prismatic_leg()
+    return zero_with_radicals(g.closure.xreplace({g.l: g.ik}), "for every real d")
+
+
+def check_rotary_ik(branch, center):
+    """RSS: theta of the branch (one atan2, centred) substituted into the closure is 0."""
+    g = rotary_leg(branch)
+    residual = sp.expand_trig(g.closure.xreplace({g.theta: g.ik(center)}))
+    return zero_with_radicals(residual, f"branch {branch:+d}, centre {center}; for every a, b, h, r > 0, s > 0 "
+                              "with a^2 + b^2 > c^2 (principal roots)")
+
+
+def check_rotary_frame(model, index):
+    """The motor-frame closure of RSS leg ``index`` equals |C - B(theta)|^2 - s^2 exactly."""
+    sim = symbolic_platform(model)
+    leg, data = sim.legs[index], model.legs[index]
+    u0, v0, _ = motor_frame(data)
+    crank = leg.crank * (sp.cos(leg.q) * u0 + sp.sin(leg.q) * v0)
+    rod = leg.d - crank
+    return zero_residual(leg.closure - (rod.dot(rod) - leg.rod**2), "exact rational frame")
+
+
+def _ik_substituted_A(model):
+    """A(pose) with each RSS crank's cos q, sin q replaced by the IK's (X, Y) / rho^2 and each
+    prismatic q (which A does not contain) left out: the closure Jacobian along the IK."""
+    sim = symbolic_platform(model)
+    replace = {}
+    for leg in sim.legs:
+        if leg.type == "RSS":
+            g = rotary_leg(leg.branch)
+            a, b, h = leg.local
+            binding = {g.a: a, g.b: b, g.h: h, g.r: leg.crank, g.s: leg.rod}
+            rho2 = a**2 + b**2
+            replace[sp.cos(leg.q)] = g.cos_theta.xreplace(binding) / rho2
+            replace[sp.sin(leg.q)] = g.sin_theta.xreplace(binding) / rho2
+    A = sim.A.xreplace(replace)
+    left = {s for s in A.free_symbols if s in set(sim.q)}
+    if left:
+        raise Undecided(f"A still depends on {sorted(map(str, left))} after substituting the IK")
+    return sim, A
+
+
+def _box(model):
+    return [tuple(r) for r in model.ranges]
+
+
+def check_box_reachable(model):
+    """Every leg's existence condition holds strictly over the declared box (intervals)."""
+    sim = symbolic_platform(model)
+    expressions, names = [], []
+    for leg in sim.legs:
+        for expr, status, strict, message in leg.conditions:
+            if status == "SYMREP_ERR_DOMAIN" or strict:
+                expressions.append(expr)
+                names.append(message)
+    result = certify_positive(list(sim.pose), expressions, _box(model), strict=True, max_boxes=MAX_BOXES)
+    if not result.proved:
+        raise Undecided(f"intervals did not certify every condition after {result.boxes} boxes "
+                        f"(first undecided box {result.failed_box})")
+    return Verdict(True, "0", f"{len(expressions)} conditions > 0 on {result.boxes} boxes; smallest lower bound "
+                   f"{result.worst:.3g}")
+
+
+def check_closure_regular(model):
+    """det A(pose, q(pose)) != 0 over the declared box (intervals, strong regularity)."""
+    sim, A = _ik_substituted_A(model)
+    result = certify_regular(list(sim.pose), A, _box(model), max_boxes=MAX_BOXES)
+    if not result.proved:
+        raise Undecided(f"intervals did not certify regularity after {result.boxes} boxes "
+                        f"(first undecided box {result.failed_box})")
+    return Verdict(True, "0", f"||I - C [A]||_inf <= {result.worst:.4f} < 1 on each of {result.boxes} boxes")
+
+
+def check_equals_motion_simulator(model, reference="motion_simulator"):
+    """Each closure row equals the ``motion_simulator`` kind's f_i (its geometry symbols at the
+    exact decimals of its file, theta_1i -> q_i, (psi, phi) -> (roll, pitch))."""
+    from symrep.kinematics.loop_closure import symbolic_motion_simulator
+    from symrep.kinematics.platform_closure import exact
+
+    old = symbolic_motion_simulator(load_model(reference))
+    sim = symbolic_platform(model)
+    values = {s: exact(v) for s, v in old.parameters.values.items()}
+    rename = {old.pose[0]: sim.pose[0], old.pose[1]: sim.pose[1], old.q[0]: sim.q[0], old.q[1]: sim.q[1]}
+    old_f = old.closure.xreplace(values).xreplace(rename)
+    return zero_residual(sim.closure - old_f, f"the {reference} kind's loop closure (3)-(5)")
+
+
+@lru_cache(maxsize=None)
+def _model(model_ref):
+    return load_model(model_ref)
+
+
+def obligations(model_ref):
+    """Obligations of one platform mechanism model (shipped name or TOML path)."""
+    model = _model(model_ref)
+    name = model.name
+    result = []
+    types = {leg.type for leg in model.legs}
+    if types & {"UPS", "SPS"}:
+        result.append(Obligation("prismatic_ik_into_closure", name,
+                                 "UPS/SPS leg: l = sqrt(d.d) satisfies the closure d.d - l^2 = 0 exactly",
+                                 check_prismatic_ik))
+    rotary = sorted({(leg.branch, leg.angle_center_deg) for leg in model.legs if leg.type == "RSS"})
+    for branch, center_deg in rotary:
+        center = sp.Rational(repr(center_deg)) * sp.pi / 180
+        result.append(Obligation(
+            f"rss_ik_into_closure_branch{'p' if branch > 0 else 'm'}1_center{center_deg:g}", name,
+            f"RSS leg: theta = atan2(b c + sigma a w, a c - sigma b w) (sigma = {branch:+d}, reported around "
+            f"{center_deg:g} deg) solves a cos theta + b sin theta = c, i.e. the closure is exactly 0",
+            lambda b=branch, c=center: check_rotary_ik(b, c)))
+    for i, leg in enumerate(model.legs):
+        if leg.type == "RSS":
+            u0, v0, k = motor_frame(leg)
+            if all(isinstance(e, (sp.Rational, sp.Integer)) or e.is_Rational for e in list(u0) + list(k)):
+                result.append(Obligation(f"rss_frame_closure_{leg.name}", name,
+                                         f"leg {leg.name}: the motor-frame closure is |C - B(theta)|^2 - s^2",
+                                         lambda i=i: check_rotary_frame(model, i)))
+    result.append(Obligation("box_reachable", name,
+                             "every leg reaches every pose of the declared range, strictly (intervals)",
+                             lambda: check_box_reachable(model)))
+    result.append(Obligation("closure_regular_on_box", name,
+                             "det A != 0 (no parallel singularity) at every pose of the declared range (intervals)",
+                             lambda: check_closure_regular(model)))
+    if model.central_joint == "universal" and len(model.legs) == 2 and types == {"RSS"}:
+        result.append(Obligation("closure_equals_motion_simulator", name,
+                                 "the closure equals the motion_simulator kind's (3)-(5) for the same mechanism",
+                                 lambda: check_equals_motion_simulator(model)))
+    return result
