@@ -3,8 +3,6 @@ and inverse Jacobian; FK(IK(pose)) = pose (C and Python, warm and cold starts); 
 untouched outputs on bad input; Jacobians consistent; Hong's file reproduces the motion_simulator
 kind's IK; workspace PNG."""
 
-import ctypes
-
 import numpy as np
 import pytest
 import sympy as sp
@@ -162,7 +160,6 @@ def test_fk_statuses(generated):
         forward_kinematics(model, [0.86, 1.34, 0.86, 1.34, 0.86, 1.34])
     lib = load_library(generated)
     assert lib.stewart_6ups_forward_kinematics(None, None, None, None) == 6   # SYMREP_ERR_ARGUMENT
-    del ctypes
 
 
 def test_fk_json_fields_are_si():

@@ -10,6 +10,10 @@ UNITS = [
     ("seed002", "symrep.codegen.units.seed002_controller", "seed002_pendulum"),
     ("hinf_pid", "symrep.codegen.units.hinf_pid", None),
     ("seed000", "symrep.codegen.units.seed000_controller", "scara"),
+    # platform mechanisms (kind platform_mechanism); rotary_hexapod_6rss is emitted on demand
+    # (build_unit("rotary_hexapod_6rss"): +30 s of derivation and CSE)
+    ("hong_simulator", "symrep.codegen.units.platform_mechanism", "hong_simulator"),
+    ("stewart_6ups", "symrep.codegen.units.platform_mechanism", "stewart_6ups"),
 ]
 
 

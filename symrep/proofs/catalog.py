@@ -13,6 +13,7 @@ MODEL_PROVIDERS = {
     "serial_chain": "symrep.proofs.serial_chain",
     "nonlinear_class": "symrep.proofs.seed002_model",
     "motion_simulator": "symrep.proofs.motion_simulator",
+    "platform_mechanism": "symrep.proofs.platform_mechanism",
 }
 # shipped models checked by ``symrep check`` with no --model
 DEFAULT_MODELS = ["scara", "seed002_pendulum", "motion_simulator"]
