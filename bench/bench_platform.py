@@ -9,6 +9,9 @@ Stewart platform ``stewart_6ups`` (6-UPS), one run, all timings in the same proc
    generated C damped Newton against CasADi's ``rootfinder`` (Newton) on the same loop closure and
    the Python damped Newton of :mod:`symrep.kinematics.platform_fk` (NumPy over CasADi's closure).
    Target: C <= 2 us.
+
+All timings are CPU time of this process (CLOCK_PROCESS_CPUTIME_ID in C, time.process_time in
+Python), so a machine shared with other jobs slows them less than wall time would.
 """
 
 import subprocess
@@ -74,11 +77,11 @@ def numpy_ik(model):
 
 
 def per_call(fn, args, repeats=1):
-    start = time.perf_counter()
+    start = time.process_time()
     for _ in range(repeats):
         for arg in args:
             fn(*arg)
-    return (time.perf_counter() - start) / (repeats * len(args))
+    return (time.process_time() - start) / (repeats * len(args))
 
 
 def main():
@@ -90,10 +93,10 @@ def main():
     single, batch = numpy_ik(model)
     lengths = batch(poses)
     numpy_single = per_call(lambda p: single(p), [(p,) for p in poses[:1000]]) * 1e9
-    start = time.perf_counter()
+    start = time.process_time()
     for _ in range(20):
         batch(poses)
-    numpy_batch = (time.perf_counter() - start) / (20 * len(poses)) * 1e9
+    numpy_batch = (time.process_time() - start) / (20 * len(poses)) * 1e9
     closure = loop_closure_function(model)
     rootfinder = rootfinder_casadi(closure, model, "fk_rootfinder")
     warm = [(lengths[k], poses[k - 1]) for k in range(1, 400)]

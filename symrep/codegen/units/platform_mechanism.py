@@ -19,7 +19,7 @@ from symrep.models import load_model
 from symrep.models.platform_mechanism import CONVENTIONS
 
 NEWTON_ITERATIONS = 30       # cap; a warm start converges in 3-5
-STEP_TOLERANCE = 1e-10       # m or rad: the step after which the error is ~K 1e-20 (quadratic)
+STEP_TOLERANCE = 1e-8        # m or rad: the step after which the error is ~K 1e-16 (quadratic)
 RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
 MAX_STEP = 0.25              # m or rad, damping bound of one Newton step
 
@@ -65,6 +65,12 @@ def platform_functions(model):
         (pose_in, q_in),
         (Port("f", sim.closure, "m^2", "loop-closure residual per leg"),
          Port("A", A, "m^2 per pose unit", "df/dpose"), Port("B", B, "m^2 per actuator unit", "df/dq")))
+    add("closure_residual",
+        "Loop closure f_i(pose, q_i) (m^2) and the diagonal of B = df/dq only: the FK's final check "
+        "(residual and, by the sign of B_ii, the branch of each RSS leg) without A.",
+        (pose_in, q_in),
+        (Port("f", sim.closure, "m^2", "loop-closure residual per leg"),
+         Port("b", sp.Matrix([B[i, i] for i in range(len(sim.legs))]), "m^2 per actuator unit", "B_ii = df_i/dq_i")))
     n = len(sim.legs)
     J_ik = sp.Matrix(n, n, lambda i, j: -A[i, j] / B[i, i])
     measures = []
@@ -122,7 +128,7 @@ def _solve_context(model, sim):
     limits = [(1, leg.stroke) if leg.type != "RSS" else (0, (0.0, 0.0)) for leg in model.legs]
     return {
         "model": model.name, "n": len(model.legs), "fk": f"{p}_forward_kinematics", "fj": f"{p}_forward_jacobian",
-        "closure": f"{p}_loop_closure", "closure_header": f"{p}.h", "header": f"{p}_solve.h",
+        "closure": f"{p}_loop_closure", "residual": f"{p}_closure_residual", "closure_header": f"{p}.h", "header": f"{p}_solve.h",
         "guard": f"SYMREP_{p.upper()}_SOLVE_H", "iterations": NEWTON_ITERATIONS,
         "step_tol": repr(STEP_TOLERANCE), "residual_tol": repr(RESIDUAL_TOLERANCE), "max_step": repr(MAX_STEP),
         "pose_names": ", ".join(str(s) for s in sim.pose), "convention": CONVENTIONS[model.convention],
