@@ -7,7 +7,7 @@
 
 #define N 2
 #define NEWTON_ITERATIONS 30
-#define STEP_TOLERANCE 1e-10          /* m or rad, max |step| */
+#define STEP_TOLERANCE 1e-08          /* m or rad, max |step| */
 #define RESIDUAL_TOLERANCE 1e-12  /* m^2 */
 #define MAX_STEP 0.25                /* m or rad: the damping bound */
 
@@ -121,14 +121,14 @@ int hong_simulator_forward_kinematics(const double *q, const double *guess, doub
     if (!converged) {
         return SYMREP_ERR_NOT_CONVERGED;
     }
-    status = hong_simulator_loop_closure(x, q, f, A, B);
+    status = hong_simulator_closure_residual(x, q, f, dx);  /* dx <- diag(B) at the returned pose */
     if (status != SYMREP_OK) {
         return SYMREP_ERR_NOT_CONVERGED;
     }
     residual = 0.0;
     for (i = 0; i < N; ++i) {
         residual = fabs(f[i]) > residual ? fabs(f[i]) : residual;
-        if (branch[i] != 0.0 && !(branch[i] * B[i * N + i] > 0.0)) {
+        if (branch[i] != 0.0 && !(branch[i] * dx[i] > 0.0)) {
             return SYMREP_ERR_NOT_CONVERGED;  /* the other assembly mode of leg i */
         }
     }

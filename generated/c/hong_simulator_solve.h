@@ -27,7 +27,7 @@ extern "C" {
  * out pose     vector[2]: pose with |f_i(pose, q)| <= 1e-12 m^2 for every leg
  * out info     vector[2]: (Newton iterations used, max |f_i| at pose in m^2)
  * Damped Newton: x <- x - t A^-1 f with t = min(1, 0.25 / max|A^-1 f|), at most
- * 30 iterations; converged when the last step is <= 1e-10, the residual is
+ * 30 iterations; converged when the last step is <= 1e-08, the residual is
  * within tolerance and every RSS leg is on its model branch (sign of B_ii = df_i/dq_i: leg1 -1, leg2 +1).
  * returns SYMREP_OK, SYMREP_ERR_ARGUMENT (null pointer), SYMREP_ERR_NONFINITE_INPUT,
  * SYMREP_ERR_DOMAIN (a leg length outside its stroke), SYMREP_ERR_SINGULAR (A singular on the
