@@ -46,7 +46,9 @@ def geared_plant(geared_ref="hong_simulator_geared", generated_dir=GENERATED):
 
     def forward(q_m, v_m, tau_m):
         theta, omega = np.asarray(q_m) / N, np.asarray(v_m) / N
-        (pose,), status = fk(theta, last["pose"])
+        (pose,), status = fk(theta, last["pose"])          # warm start: the previous call's pose
+        if status != "SYMREP_OK":
+            (pose,), status = fk(theta, np.zeros(2))       # cold start from neutral
         if status != "SYMREP_OK":
             raise SymrepError(f"forward kinematics: {status} at crank angles {theta.tolist()}")
         last["pose"] = pose.ravel()
@@ -73,10 +75,15 @@ def reference(scale=1.0, duration=None):
 
     model = load_model("motion_simulator")
     total = float(duration or trajectories.REFERENCE_DURATION)
+    memo = {}   # every row samples the same grid (the IK costs ~1 ms a sample)
 
     def sample(t):
-        q, qd, _ = trajectories.joint_trajectory(model, np.asarray(t, dtype=float))
-        return scale * q, scale * qd
+        t = np.asarray(t, dtype=float)
+        key = (t.size, float(t[0]), float(t[-1]))
+        if key not in memo:
+            q, qd, _ = trajectories.joint_trajectory(model, t)
+            memo[key] = (scale * q, scale * qd)
+        return memo[key]
 
     return Reference(f"Fig. 4 reference x {scale:g}", total, sample)
 
