@@ -7,7 +7,7 @@ Stewart platform ``stewart_6ups`` (6-UPS), one run, all timings in the same proc
    and vectorised over the whole batch). Target: C <= 100 ns per pose.
 2. Forward kinematics warm-started from the previous sample of a 1 kHz trajectory, us per solve:
    generated C damped Newton against CasADi's ``rootfinder`` (Newton) on the same loop closure and
-   the Python damped Newton of :mod:`symrep.kinematics.platform_fk` (NumPy over CasADi's closure).
+   the Python damped Newton of :mod:`symrep.runtime.platform_fk` (NumPy over CasADi's closure).
    Target: C <= 2 us.
 
 All timings are CPU time of this process (CLOCK_PROCESS_CPUTIME_ID in C, time.process_time in
@@ -23,9 +23,9 @@ import numpy as np
 
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.codegen.native import build_library
+from symrep.runtime.native import build_library
 from symrep.codegen.units.platform_mechanism import build_unit, rootfinder_casadi
-from symrep.kinematics.platform_fk import loop_closure_function, newton
+from symrep.runtime.platform_fk import loop_closure_function, newton
 from symrep.models import load_model
 
 HERE = Path(__file__).resolve().parent

@@ -59,6 +59,13 @@ def _motion_simulator():
     return describe, obligations, build_unit
 
 
+def _platform_mechanism():
+    from symrep.codegen.units.platform_mechanism import build_unit
+    from symrep.kinematics.platform_describe import describe
+    from symrep.proofs.platform_mechanism import obligations
+    return describe, obligations, build_unit
+
+
 def _lazy(loader, index):
     def call(*args, **kwargs):
         return loader()[index](*args, **kwargs)
@@ -73,6 +80,7 @@ KINDS = {kind.name: kind for kind in (
     _kind("serial_chain", _serial_chain),
     _kind("nonlinear_class", _nonlinear_class),
     _kind("motion_simulator", _motion_simulator),
+    _kind("platform_mechanism", _platform_mechanism),
 )}
 
 

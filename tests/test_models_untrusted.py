@@ -242,7 +242,7 @@ def test_the_report_stops_at_the_limit():
 
 @pytest.mark.parametrize("bad", ["my arm", "3dof", "int", "x" * 41, "__x", "_Reserved", "arm-2",
                                  "a*/b", "é", "", 7])
-@pytest.mark.parametrize("model_name", ["scara", "motion_simulator", "pendulum"])
+@pytest.mark.parametrize("model_name", ["scara", "motion_simulator", "pendulum", "stewart_6ups"])
 def test_model_names_must_be_c_identifiers(model_name, bad):
     errors = problems_of(replaced(document(model_name), ("model", "name"), bad))
     assert [e.field for e in errors] == ["model.name"]

@@ -3,10 +3,10 @@ reflected inertia in its response, and a short closed-loop run of the H-infinity
 
 import numpy as np
 
-from symrep.codegen.native import NativeFunction
+from symrep.runtime.native import NativeFunction
 from symrep.kinematics.motion_simulator_ik import actuated_angles
 from symrep.models import load_model
-from symrep.simulation.geared_plant import geared_plant, rows
+from symrep.apps.hinf_pid.geared_plant import geared_plant, rows
 
 
 def test_gravity_is_held_through_the_reducer_and_the_rotor_adds_inertia():

@@ -9,16 +9,16 @@ import sympy as sp
 
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
-from symrep.codegen.native import NativeFunction, load_library
+from symrep.runtime.native import NativeFunction, load_library
 from symrep.codegen.units.platform_mechanism import (NEWTON_ITERATIONS, build_unit, forward_kinematics_casadi,
                                                     platform_functions)
 from symrep.errors import DomainError
 from symrep.kinematics.motion_simulator_ik import inverse_kinematics as old_inverse_kinematics
 from symrep.kinematics.platform_closure import symbolic_platform
-from symrep.kinematics.platform_fk import fk, forward_kinematics, home_pose, loop_closure_function
+from symrep.runtime.platform_fk import fk, forward_kinematics, home_pose, loop_closure_function
 from symrep.kinematics.platform_ik import ik, inverse_kinematics
-from symrep.kinematics.platform_jacobians import jacobians
-from symrep.kinematics.platform_workspace import plot_slice, slice_map
+from symrep.runtime.platform_jacobians import jacobians
+from symrep.runtime.platform_workspace import plot_slice, slice_map
 from symrep.models import load_model
 
 MODELS = ("hong_simulator", "stewart_6ups", "rotary_hexapod_6rss")

@@ -60,7 +60,7 @@ def _mutate(path, value, base="stewart_6ups"):
     (("platform", "mass"), -1.0, "platform.mass", "(0, 1e+06]"),
     (("legs", 0, "stroke"), [1.4, 1.2], "legs[0].stroke", "l_min < l_max"),
     (("legs", 0, "type"), "PRS", "legs[0].type", "one of"),
-    (("legs", 0, "base"), [0.0, 1e9, 0.0], "legs[0].base", "[-100, 100]"),
+    (("legs", 0, "base"), [0.0, 1e9, 0.0], "legs[0].base[1]", "|x| <= 100"),
     (("legs", 0, "name"), "leg 1; x", "legs[0].name", "identifier"),
     (("legs", 1, "name"), "leg1", "legs[].name", "unique"),
     (("legs", 0, "strok"), [1, 2], "legs[0].strok", "did you mean 'stroke'"),

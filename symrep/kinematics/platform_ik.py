@@ -69,7 +69,9 @@ def _numeric(model):
         else:
             length = sp.lambdify(args, leg.ik, "numpy")
             lo, hi = data.stroke
-            margin = (lambda *x, f=length, lo=lo, hi=hi: min(f(*x) - lo, hi - f(*x)))
+
+            def margin(*x, f=length, lo=lo, hi=hi):
+                return min(f(*x) - lo, hi - f(*x))
             condition = f"{lo:g} m <= length <= {hi:g} m (stroke; margin to the nearer end, m)"
         legs.append((leg, value, margin, condition))
     return legs
@@ -115,8 +117,8 @@ def ik(model, pose):
             m = float(margin(*x))
             ok = m > 0 if leg.type == "RSS" else m >= 0       # RSS: margin 0 is the leg singularity
             v = float(value(*x)) if ok else float("nan")
-            legs.append(LegSolution(leg.name, leg.type, v, "rad" if leg.type == "RSS" else "m", bool(ok and np.isfinite(v)),
-                                    condition, m))
+            legs.append(LegSolution(leg.name, leg.type, v, "rad" if leg.type == "RSS" else "m",
+                                    bool(ok and np.isfinite(v)), condition, m))
     return IKResult(dict(zip(model.free, map(float, x))), tuple(legs))
 
 

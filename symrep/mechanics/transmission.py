@@ -13,39 +13,10 @@ simplification; real reducers have a direction-dependent efficiency and backlash
 Everything works for a diagonal set of transmissions (one per actuated joint), as numpy arrays.
 """
 
-from dataclasses import dataclass
-
 import numpy as np
 
-
-@dataclass(frozen=True)
-class Transmission:
-    """Gear ratio N (1 = direct drive), rotor inertia J_m (kg m^2, motor side), efficiency eta in
-    (0, 1] and the motor torque limit (N m, ``None`` = unlimited)."""
-
-    ratio: float
-    rotor_inertia: float
-    efficiency: float = 1.0
-    torque_limit: float = None
-
-    @property
-    def reflected_inertia(self):
-        """N^2 J_m: the rotor inertia seen at the joint (kg m^2, or kg for a screw in rad/m)."""
-        return self.ratio**2 * self.rotor_inertia
-
-    def joint_torque(self, motor_torque):
-        """tau = N eta tau_m (joint side)."""
-        return self.ratio * self.efficiency * np.asarray(motor_torque, dtype=float)
-
-    @property
-    def joint_torque_limit(self):
-        """N eta tau_m,max, or ``None``."""
-        return None if self.torque_limit is None else self.ratio * self.efficiency * self.torque_limit
-
-
-def direct_drive():
-    """The identity transmission (N = 1, no rotor, eta = 1)."""
-    return Transmission(1.0, 0.0, 1.0, None)
+# The validated data (a model file's transmission table) lives with the model files.
+from symrep.models.transmission_field import Transmission, direct_drive  # noqa: F401  (re-exported)
 
 
 def ratios(transmissions):

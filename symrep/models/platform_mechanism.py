@@ -34,6 +34,8 @@ import numpy as np
 
 from symrep.errors import ModelError
 from symrep.models import fields
+from symrep.models.friction import Friction
+from symrep.models.transmission_field import KEYS as TRANSMISSION_KEYS
 from symrep.models.transmission_field import parse_transmission, refuse_unknown
 
 POSE_COORDINATES = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -46,12 +48,29 @@ MAX_MASS = 1e6              # kg
 ORTHOGONALITY = 1e-9        # |cos| between motor_axis and crank_zero
 
 
-@dataclass(frozen=True)
-class Friction:
-    """Actuator friction ``coulomb * sign(v) + viscous * v`` (N m or N; N m s/rad or N s/m)."""
+HOME_KEYS = ("x", "y", "z", "roll_deg", "pitch_deg", "yaw_deg")
+# table -> keys it may hold (refused otherwise, with a suggestion from VOCABULARY); pose.range
+# takes the keys of the free coordinates only (x, ..., roll_deg, ...)
+KEYS = {
+    "": ("model", "pose", "central_joint", "platform", "legs"),
+    "model": ("name", "kind", "description", "source", "gravity"),
+    "pose": ("free", "angle_convention", "home", "range"),
+    "pose.home": HOME_KEYS,
+    "central_joint": ("type",),
+    "platform": ("mass", "com", "inertia"),
+    "legs[] prismatic": ("name", "type", "base", "platform", "stroke", "body", "friction", "transmission"),
+    "legs[] rotary": ("name", "type", "base", "platform", "motor_axis", "crank_zero", "crank_length",
+                      "rod_length", "branch", "angle_center_deg", "body", "friction", "transmission"),
+    "legs[].body prismatic": ("lower_mass", "lower_com", "upper_mass", "upper_com"),
+    "legs[].body rotary": ("crank_inertia", "crank_mass", "crank_com", "rod_mass", "rod_com", "rod_inertia"),
+    "legs[].friction": ("coulomb", "viscous"),
+    "legs[].transmission": TRANSMISSION_KEYS,
+}
+VOCABULARY = tuple(k for keys in KEYS.values() for k in keys)
 
-    coulomb: float
-    viscous: float
+
+def _known(table, table_name, path, source):
+    refuse_unknown(table, KEYS[table_name], path, source, VOCABULARY)
 
 
 @dataclass(frozen=True)
@@ -164,11 +183,8 @@ def _number(table, key, path, source, low=None, high=None, strict_low=False, def
 
 
 def _vector(table, key, path, source, bound=MAX_LENGTH):
-    value = fields.vector(fields.require(table, key, f"{path}.{key}", source), f"{path}.{key}", 3, source)
-    if max(abs(v) for v in value) > bound:
-        raise ModelError(f"{path}.{key}", f"must have every component in [-{bound:g}, {bound:g}]", list(value),
-                         source)
-    return value
+    return fields.vector(fields.require(table, key, f"{path}.{key}", source), f"{path}.{key}", 3, source,
+                         maximum=bound)
 
 
 def _table(document, key, path, source, optional=False):
@@ -190,20 +206,19 @@ def _unit(vector, path, source):
 def _friction(table, path, source):
     if table is None:
         return Friction(0.0, 0.0)
-    refuse_unknown(table, ("coulomb", "viscous"), path, source)
+    _known(table, "legs[].friction", path, source)
     return Friction(_number(table, "coulomb", path, source, 0.0, 1e6),
                     _number(table, "viscous", path, source, 0.0, 1e6))
 
 
 def _prismatic(table, path, source, kind):
-    refuse_unknown(table, ("name", "type", "base", "platform", "stroke", "body", "friction", "transmission"),
-                   path, source)
+    _known(table, "legs[] prismatic", path, source)
     stroke = fields.vector(fields.require(table, "stroke", f"{path}.stroke", source), f"{path}.stroke", 2, source)
     if not 0.0 < stroke[0] < stroke[1] <= MAX_LENGTH:
         raise ModelError(f"{path}.stroke", f"must be [l_min, l_max] metres with 0 < l_min < l_max <= {MAX_LENGTH:g}",
                          list(stroke), source)
     body = _table(table, "body", f"{path}.body", source, optional=True) or {}
-    refuse_unknown(body, ("lower_mass", "lower_com", "upper_mass", "upper_com"), f"{path}.body", source)
+    _known(body, "legs[].body prismatic", f"{path}.body", source)
     b = f"{path}.body"
     leg = PrismaticLeg(
         name=_name(table, path, source), type=kind,
@@ -221,9 +236,7 @@ def _prismatic(table, path, source, kind):
 
 
 def _rotary(table, path, source):
-    refuse_unknown(table, ("name", "type", "base", "platform", "motor_axis", "crank_zero", "crank_length",
-                           "rod_length", "branch", "angle_center_deg", "body", "friction", "transmission"),
-                   path, source)
+    _known(table, "legs[] rotary", path, source)
     axis = _unit(_vector(table, "motor_axis", path, source), f"{path}.motor_axis", source)
     zero = _unit(_vector(table, "crank_zero", path, source), f"{path}.crank_zero", source)
     if abs(float(np.dot(axis, zero))) > ORTHOGONALITY:
@@ -237,8 +250,7 @@ def _rotary(table, path, source):
     rod = _number(table, "rod_length", path, source, 0.0, MAX_LENGTH, strict_low=True)
     center = _number(table, "angle_center_deg", path, source, -360.0, 360.0, default=0.0)
     body = _table(table, "body", f"{path}.body", source, optional=True) or {}
-    refuse_unknown(body, ("crank_inertia", "crank_mass", "crank_com", "rod_mass", "rod_com", "rod_inertia"),
-                   f"{path}.body", source)
+    _known(body, "legs[].body rotary", f"{path}.body", source)
     b = f"{path}.body"
     crank_mass = _number(body, "crank_mass", b, source, 0.0, MAX_MASS, default=0.0)
     crank_com = _number(body, "crank_com", b, source, 0.0, crank, default=0.0)
@@ -266,25 +278,22 @@ def _rotary(table, path, source):
 
 
 def _name(table, path, source):
-    name = fields.text(fields.require(table, "name", f"{path}.name", source), f"{path}.name", source)
-    if not name.isidentifier() or len(name) > 32:
-        raise ModelError(f"{path}.name", "must be an identifier of at most 32 characters ([A-Za-z_][A-Za-z0-9_]*)",
-                         name, source)
-    return name
+    # model and leg names become parts of C identifiers
+    return fields.identifier(fields.require(table, "name", f"{path}.name", source), f"{path}.name", source)
 
 
 def _leg(table, path, source):
     if not isinstance(table, dict):
         raise ModelError(path, "must be a table", table, source)
     kind = fields.require(table, "type", f"{path}.type", source)
-    if kind not in LEG_TYPES:
+    if not isinstance(kind, str) or kind not in LEG_TYPES:
         raise ModelError(f"{path}.type", f"must be one of {list(LEG_TYPES)}", kind, source)
     return _rotary(table, path, source) if kind == "RSS" else _prismatic(table, path, source, kind)
 
 
 def _pose(document, source):
     pose = _table(document, "pose", "pose", source)
-    refuse_unknown(pose, ("free", "angle_convention", "home", "range"), "pose", source)
+    _known(pose, "pose", "pose", source)
     free = fields.require(pose, "free", "pose.free", source)
     if (not isinstance(free, list) or not free or any(c not in POSE_COORDINATES for c in free)
             or len(set(free)) != len(free)):
@@ -292,12 +301,12 @@ def _pose(document, source):
                          free, source)
     free = tuple(c for c in POSE_COORDINATES if c in free)          # canonical order
     convention = fields.require(pose, "angle_convention", "pose.angle_convention", source)
-    if convention not in CONVENTIONS:
+    if not isinstance(convention, str) or convention not in CONVENTIONS:
         raise ModelError("pose.angle_convention", f"must be one of {sorted(CONVENTIONS)} ({CONVENTIONS})",
                          convention, source)
-    home_keys = ("x", "y", "z", "roll_deg", "pitch_deg", "yaw_deg")
+    home_keys = HOME_KEYS
     home_table = _table(pose, "home", "pose.home", source, optional=True) or {}
-    refuse_unknown(home_table, home_keys, "pose.home", source)
+    _known(home_table, "pose.home", "pose.home", source)
     home = {}
     for coordinate, key in zip(POSE_COORDINATES, home_keys):
         if coordinate in ANGLES:
@@ -306,7 +315,7 @@ def _pose(document, source):
             home[coordinate] = _number(home_table, key, "pose.home", source, -MAX_LENGTH, MAX_LENGTH, default=0.0)
     range_table = _table(pose, "range", "pose.range", source)
     keys = {c: (f"{c}_deg" if c in ANGLES else c) for c in free}
-    refuse_unknown(range_table, tuple(keys.values()), "pose.range", source)
+    refuse_unknown(range_table, tuple(keys.values()), "pose.range", source, VOCABULARY + HOME_KEYS)
     ranges = {}
     for coordinate, key in keys.items():
         value = fields.vector(fields.require(range_table, key, f"pose.range.{key}", source), f"pose.range.{key}", 2,
@@ -314,8 +323,8 @@ def _pose(document, source):
         limit = 90.0 if coordinate in ANGLES else MAX_LENGTH
         unit = "degrees" if coordinate in ANGLES else "metres"
         if not -limit < value[0] < value[1] < limit:
-            raise ModelError(f"pose.range.{key}", f"must be [low, high] {unit} with -{limit:g} < low < high < {limit:g}",
-                             list(value), source)
+            rule = f"must be [low, high] {unit} with -{limit:g} < low < high < {limit:g}"
+            raise ModelError(f"pose.range.{key}", rule, list(value), source)
         low, high = (math.radians(v) for v in value) if coordinate in ANGLES else value
         if not low <= home[coordinate] <= high:
             raise ModelError(f"pose.range.{key}", "must contain the home pose value", list(value), source)
@@ -323,49 +332,87 @@ def _pose(document, source):
     return free, convention, home, ranges
 
 
-def parse_platform_mechanism(document, source):
-    """Build a :class:`PlatformMechanism` from a parsed TOML document, validating every field."""
-    source = str(source)
-    refuse_unknown(document, ("model", "pose", "central_joint", "platform", "legs"), "", source)
-    model = _table(document, "model", "model", source)
-    refuse_unknown(model, ("name", "kind", "description", "source", "gravity"), "model", source)
-    name = _name(model, "model", source)
-    free, convention, home, ranges = _pose(document, source)
+def _central_joint(document, free, convention, home, source):
     central = _table(document, "central_joint", "central_joint", source, optional=True)
-    joint = None
-    if central is not None:
-        refuse_unknown(central, ("type",), "central_joint", source)
-        joint = fields.require(central, "type", "central_joint.type", source)
-        if joint not in CENTRAL_JOINTS:
-            raise ModelError("central_joint.type", f"must be one of {sorted(CENTRAL_JOINTS)}", joint, source)
-        if free != CENTRAL_JOINTS[joint]:
-            raise ModelError("pose.free", f"must be exactly {list(CENTRAL_JOINTS[joint])} with a {joint} central "
-                             "joint (it fixes the other coordinates)", list(free), source)
-        if joint == "universal" and (convention != "xyz" or home["yaw"] != 0.0):
-            raise ModelError("pose.angle_convention", "must be 'xyz' with home yaw_deg = 0 for a universal joint "
-                             "(axis x fixed, then axis y moving: R = R_x(roll) R_y(pitch))", convention, source)
+    if central is None:
+        return None
+    _known(central, "central_joint", "central_joint", source)
+    joint = fields.require(central, "type", "central_joint.type", source)
+    if not isinstance(joint, str) or joint not in CENTRAL_JOINTS:
+        raise ModelError("central_joint.type", f"must be one of {sorted(CENTRAL_JOINTS)}", joint, source)
+    if free is None:            # pose invalid (recorded): the cross-field rules cannot be checked
+        return joint
+    if free != CENTRAL_JOINTS[joint]:
+        raise ModelError("pose.free", f"must be exactly {list(CENTRAL_JOINTS[joint])} with a {joint} central "
+                         "joint (it fixes the other coordinates)", list(free), source)
+    if joint == "universal" and (convention != "xyz" or home["yaw"] != 0.0):
+        raise ModelError("pose.angle_convention", "must be 'xyz' with home yaw_deg = 0 for a universal joint "
+                         "(axis x fixed, then axis y moving: R = R_x(roll) R_y(pitch))", convention, source)
+    return joint
+
+
+def _platform(document, source):
     platform_table = _table(document, "platform", "platform", source)
-    refuse_unknown(platform_table, ("mass", "com", "inertia"), "platform", source)
-    platform = RigidBody(
-        mass=_number(platform_table, "mass", "platform", source, 0.0, MAX_MASS, strict_low=True),
-        com=_vector(platform_table, "com", "platform", source),
-        inertia=fields.inertia_tensor(fields.require(platform_table, "inertia", "platform.inertia", source),
-                                      "platform.inertia", source))
-    legs_table = fields.require(document, "legs", "legs", source)
-    if not isinstance(legs_table, list) or len(legs_table) != len(free):
-        raise ModelError("legs", f"must be an array of exactly {len(free)} tables ([[legs]]), one per free pose "
-                         f"coordinate {list(free)}", legs_table if not isinstance(legs_table, list) else
-                         f"{len(legs_table)} legs", source)
-    legs = tuple(_leg(t, f"legs[{i}]", source) for i, t in enumerate(legs_table))
+    _known(platform_table, "platform", "platform", source)
+    problems = fields.Problems(source)
+    mass = problems.attempt(_number, platform_table, "mass", "platform", source, 0.0, MAX_MASS, strict_low=True)
+    com = problems.attempt(_vector, platform_table, "com", "platform", source)
+    inertia = problems.get(platform_table, "inertia", "platform.inertia", fields.inertia_tensor)
+    problems.raise_if_any()
+    return RigidBody(mass=mass, com=com, inertia=inertia)
+
+
+def _legs(problems, document, free, source):
+    """The legs (None when any is invalid; every leg's first problem recorded)."""
+    legs_table = problems.attempt(fields.require, document, "legs", "legs", source)
+    if legs_table is None:
+        return None
+    count = len(free) if free is not None else None
+    if not isinstance(legs_table, list) or (count is not None and len(legs_table) != count):
+        expected = f"exactly {count}" if count is not None else "one per free pose coordinate:"
+        problems.add(ModelError("legs", f"must be an array of {expected} tables ([[legs]]), one per free pose "
+                                f"coordinate {list(free or ())}", legs_table if not isinstance(legs_table, list)
+                                else f"{len(legs_table)} legs", source))
+        return None
+    legs = [problems.attempt(_leg, t, f"legs[{i}]", source) for i, t in enumerate(legs_table)]
+    if any(leg is None for leg in legs):
+        return None
     names = [leg.name for leg in legs]
     if len(set(names)) != len(names):
-        raise ModelError("legs[].name", "must be unique", names, source)
+        problems.add(ModelError("legs[].name", "must be unique", names, source))
+        return None
+    return tuple(legs)
+
+
+def parse_platform_mechanism(document, source):
+    """Build a :class:`PlatformMechanism` from a parsed TOML document, validating every field.
+
+    Each section (``model``, ``pose``, ``central_joint``, ``platform``, every leg) is validated on
+    its own, so one load reports the first problem of each (within a section, the first).
+
+    Raises
+    ------
+    ModelError
+        Carrying every problem found (``errors``), up to :data:`symrep.models.fields.LIMIT`.
+    """
+    source = str(source)
+    problems = fields.Problems(source)
+    problems.keys(document, KEYS[""], "", VOCABULARY)
+    model = problems.attempt(_table, document, "model", "model", source)
+    name = description = origin = gravity = None
+    if model is not None:
+        problems.keys(model, KEYS["model"], "model", VOCABULARY)
+        name = problems.attempt(_name, model, "model", source)
+        description = problems.get(model, "description", "model.description", fields.text)
+        origin = problems.get(model, "source", "model.source", fields.text)
+        gravity = problems.attempt(_vector, model, "gravity", "model", source, bound=100.0)
+    free, convention, home, ranges = problems.attempt(_pose, document, source) or (None,) * 4
+    joint = problems.attempt(_central_joint, document, free, convention, home, source)
+    platform = problems.attempt(_platform, document, source)
+    legs = _legs(problems, document, free, source)
+    problems.raise_if_any()
     return PlatformMechanism(
-        name=name,
-        description=fields.text(fields.require(model, "description", "model.description", source),
-                                "model.description", source),
-        source=fields.text(fields.require(model, "source", "model.source", source), "model.source", source),
-        gravity=_vector(model, "gravity", "model", source, bound=100.0),
+        name=name, description=description, source=origin, gravity=gravity,
         free=free, convention=convention, home=tuple(home[c] for c in POSE_COORDINATES),
         ranges=tuple(ranges[c] for c in free), central_joint=joint, platform=platform,
         legs=legs, path=source)

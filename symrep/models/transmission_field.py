@@ -7,28 +7,56 @@ rotor_inertia = 2.0e-4       # J_m, kg m^2 about the motor axis (motor side)
 efficiency = 0.9             # eta in (0, 1], optional (default 1)
 torque_limit = 12.0          # |tau_m| <= this, N m at the motor, optional
 ```
-The quantities it implies (reflected inertia, joint torque) are in
-:mod:`symrep.mechanics.transmission`.
+The validated data is :class:`Transmission`; the dynamics it implies (reflected inertia in the
+mass matrix, motor-side dynamics) are in :mod:`symrep.mechanics.transmission`.
 """
 
-import difflib
+from dataclasses import dataclass
+
+import numpy as np
 
 from symrep.errors import ModelError
-from symrep.mechanics.transmission import Transmission
 from symrep.models import fields
 
 KEYS = ("ratio", "rotor_inertia", "efficiency", "torque_limit")
 
 
-def refuse_unknown(table, allowed, path, source=None):
-    """Raise :class:`ModelError` for the first key of ``table`` not in ``allowed`` (with a
-    close-match suggestion)."""
-    for key in table:
-        if key not in allowed:
-            near = difflib.get_close_matches(str(key), list(allowed), n=1)
-            hint = f"; did you mean {near[0]!r}?" if near else ""
-            where = f"{path}.{key}" if path else str(key)
-            raise ModelError(where, f"is not a known field (known: {sorted(allowed)}){hint}", None, source)
+@dataclass(frozen=True)
+class Transmission:
+    """Gear ratio N (1 = direct drive), rotor inertia J_m (kg m^2, motor side), efficiency eta in
+    (0, 1] and the motor torque limit (N m, ``None`` = unlimited)."""
+
+    ratio: float
+    rotor_inertia: float
+    efficiency: float = 1.0
+    torque_limit: float = None
+
+    @property
+    def reflected_inertia(self):
+        """N^2 J_m: the rotor inertia seen at the joint (kg m^2, or kg for a screw in rad/m)."""
+        return self.ratio**2 * self.rotor_inertia
+
+    def joint_torque(self, motor_torque):
+        """tau = N eta tau_m (joint side)."""
+        return self.ratio * self.efficiency * np.asarray(motor_torque, dtype=float)
+
+    @property
+    def joint_torque_limit(self):
+        """N eta tau_m,max, or ``None``."""
+        return None if self.torque_limit is None else self.ratio * self.efficiency * self.torque_limit
+
+
+def direct_drive():
+    """The identity transmission (N = 1, no rotor, eta = 1)."""
+    return Transmission(1.0, 0.0, 1.0, None)
+
+
+def refuse_unknown(table, allowed, path, source=None, vocabulary=()):
+    """Raise one :class:`ModelError` listing every key of ``table`` not in ``allowed`` (the
+    message and suggestion of :meth:`symrep.models.fields.Problems.keys`)."""
+    problems = fields.Problems(source)
+    problems.keys(table, allowed, path, vocabulary)
+    problems.raise_if_any()
 
 
 def parse_transmission(table, path, source=None):

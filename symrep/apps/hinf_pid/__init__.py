@@ -7,7 +7,9 @@ September 2007. The mechanism of the same paper is :mod:`symrep.apps.motion_simu
 
 Here: the paper's obligations on (22)-(46) (:mod:`.obligations`), the tuning predictions of
 Tables 1-2 (:mod:`.tuning`), the emitted PID law and controller (:mod:`.units`) and the Tables 1-2
-reproduction (:mod:`.reproduction`, :mod:`.loop`, :mod:`.plants`, :mod:`.plots`). The generic law
+reproduction (:mod:`.reproduction`, :mod:`.loop`, :mod:`.plants`, :mod:`.plots`), and the same rows on
+the geared variant of the mechanism (``models/hong_simulator_geared.toml``, :mod:`.geared_plant`;
+docs/parallel_mechanisms.md). The generic law
 is :mod:`symrep.control.hinf_pid`. Documentation: ``docs/apps/hinf_pid.md``.
 """
 
@@ -23,6 +25,7 @@ APPLICATION = Application(
     title="H-infinity PID gain studies, Tables 1-2",
     citation=CITATION,
     docs="docs/apps/hinf_pid.md",
+    models=("hong_simulator_geared",),
     obligations=lazy("symrep.apps.hinf_pid.obligations", "obligations"),
     units=lazy("symrep.apps.hinf_pid.units", "build_unit"),
     simulate=lazy("symrep.apps.hinf_pid.reproduction", "simulate"),

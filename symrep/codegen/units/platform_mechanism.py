@@ -123,12 +123,20 @@ def rootfinder_casadi(closure, model, name):
     return ca.Function(name, [q_mx, guess], [solver(guess, q_mx)], ["q", "guess"], ["pose"])
 
 
+def _ports(*names, size=None):
+    return [{"name": name, "size": size} for name in names]
+
+
 def _solve_context(model, sim):
     p = model.name
     limits = [(1, leg.stroke) if leg.type != "RSS" else (0, (0.0, 0.0)) for leg in model.legs]
     return {
         "model": model.name, "n": len(model.legs), "fk": f"{p}_forward_kinematics", "fj": f"{p}_forward_jacobian",
-        "closure": f"{p}_loop_closure", "residual": f"{p}_closure_residual", "closure_header": f"{p}.h", "header": f"{p}_solve.h",
+        "closure": f"{p}_loop_closure", "residual": f"{p}_closure_residual", "closure_header": f"{p}.h",
+        "header": f"{p}_solve.h",
+        # pointer arguments (NULL-checked: SYMREP_ERR_ARGUMENT) and the inputs checked finite
+        "fk_ports": _ports("q", "guess", "pose", "info"), "fk_inputs": _ports("q", "guess", size=len(model.legs)),
+        "fj_ports": _ports("pose", "q", "J_fk", "measure"), "fj_inputs": _ports("pose", "q", size=len(model.legs)),
         "guard": f"SYMREP_{p.upper()}_SOLVE_H", "iterations": NEWTON_ITERATIONS,
         "step_tol": repr(STEP_TOLERANCE), "residual_tol": repr(RESIDUAL_TOLERANCE), "max_step": repr(MAX_STEP),
         "pose_names": ", ".join(str(s) for s in sim.pose), "convention": CONVENTIONS[model.convention],

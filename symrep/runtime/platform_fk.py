@@ -67,7 +67,8 @@ def newton(model, q, guess):
             break
     else:
         f, _, _ = _evaluate(closure, x, q)
-        return x, NEWTON_ITERATIONS, float(np.max(np.abs(f))), False, f"no convergence in {NEWTON_ITERATIONS} iterations"
+        return (x, NEWTON_ITERATIONS, float(np.max(np.abs(f))), False,
+                f"no convergence in {NEWTON_ITERATIONS} iterations")
     f, _, B = _evaluate(closure, x, q)
     residual = float(np.max(np.abs(f)))
     for i, leg in enumerate(model.legs):

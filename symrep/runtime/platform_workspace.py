@@ -1,6 +1,6 @@
 """Workspace maps of a platform mechanism over a slice of its pose space: which poses every leg
 reaches (the IK conditions) and how far each is from the singular sets
-(:mod:`symrep.kinematics.platform_jacobians`); PNG figures (matplotlib, Agg)."""
+(:mod:`symrep.runtime.platform_jacobians`); PNG figures (matplotlib, Agg)."""
 
 from collections import Counter
 from dataclasses import dataclass
@@ -14,7 +14,7 @@ import numpy as np  # noqa: E402
 
 from symrep.errors import DomainError  # noqa: E402
 from symrep.kinematics.platform_ik import ik, pose_vector  # noqa: E402
-from symrep.kinematics.platform_jacobians import jacobians  # noqa: E402
+from symrep.runtime.platform_jacobians import jacobians  # noqa: E402
 from symrep.models.platform_mechanism import ANGLES  # noqa: E402
 
 
@@ -54,7 +54,8 @@ def slice_map(model, axes, ranges=None, fixed=None, points=31):
         Grid points per axis, in [2, 401].
     """
     if len(axes) != 2 or axes[0] == axes[1] or any(a not in model.free for a in axes):
-        raise DomainError(f"axes must be two distinct free coordinates of {model.name} ({list(model.free)}), got {axes}")
+        raise DomainError(f"axes must be two distinct free coordinates of {model.name} ({list(model.free)}), "
+                          f"got {axes}")
     if not (isinstance(points, int) and 2 <= points <= 401):
         raise DomainError(f"points must be an integer in [2, 401], got {points!r}")
     ranges = ranges or (model.range_of(axes[0]), model.range_of(axes[1]))

@@ -16,7 +16,7 @@ import numpy as np
 
 from symrep.codegen.casadi_backend import casadi_function
 from symrep.codegen.units.platform_mechanism import platform_functions
-from symrep.kinematics.platform_fk import loop_closure_function
+from symrep.runtime.platform_fk import loop_closure_function
 
 
 @lru_cache(maxsize=None)

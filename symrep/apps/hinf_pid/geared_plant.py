@@ -15,13 +15,13 @@ from functools import lru_cache
 
 import numpy as np
 
-from symrep.codegen.native import GENERATED, NativeFunction
-from symrep.control.hinf_pid import tuning
+from symrep.runtime.native import GENERATED, NativeFunction
+from symrep.apps.hinf_pid import tuning
 from symrep.control.hinf_pid.law import HinfPid, PidGains
 from symrep.errors import SymrepError
 from symrep.mechanics.transmission import motor_side_dynamics, ratios
 from symrep.models import load_model
-from symrep.simulation.seed001_loop import Plant, Reference, closed_loop
+from symrep.apps.hinf_pid.loop import Plant, Reference, closed_loop
 
 
 @lru_cache(maxsize=None)
@@ -63,8 +63,8 @@ def geared_plant(geared_ref="hong_simulator_geared", generated_dir=GENERATED):
 
 
 def direct_plant(generated_dir=GENERATED):
-    """The direct-drive plant of seed 001 (crank = motor coordinates)."""
-    from symrep.simulation.seed001_loop import native_forward_dynamics
+    """The direct-drive plant of the hinf_pid reproduction (crank = motor coordinates)."""
+    from symrep.apps.hinf_pid.loop import native_forward_dynamics
 
     return Plant("motion_simulator", 2, native_forward_dynamics("motion_simulator_forward_dynamics", 2, generated_dir))
 
