@@ -35,39 +35,44 @@ extern "C" {
 #define FUZZY_REPETITIVE_RING (FUZZY_REPETITIVE_MAX_PERIOD + FUZZY_REPETITIVE_MAX_NQ + 1)
 
 typedef struct {
-    double gf_num[FUZZY_REPETITIVE_MAX_GF];   /* G_f numerator, ascending powers of z^-1 */
-    int gf_num_len;                     /* 1 .. MAX_GF */
-    double gf_den[FUZZY_REPETITIVE_MAX_GF];   /* G_f denominator, ascending powers of z^-1, gf_den[0] = 1 */
-    int gf_den_len;                     /* 1 .. MAX_GF */
-    int period;                         /* N, samples per period: N2 + nq <= N <= MAX_PERIOD */
-    int preview;                        /* N2 >= 0 */
-    int nq;                             /* q-filter half length, 0 .. MAX_NQ */
+    double gf_num[FUZZY_REPETITIVE_MAX_GF];  /* G_f numerator, ascending powers of z^-1 */
+    int gf_num_len;                          /* 1 .. MAX_GF */
+    double gf_den[FUZZY_REPETITIVE_MAX_GF];  /* G_f denominator, ascending powers of z^-1, gf_den[0] = 1 */
+    int gf_den_len;                          /* 1 .. MAX_GF */
+    int period;                              /* N, samples per period: N2 + nq <= N <= MAX_PERIOD */
+    int preview;                             /* N2 >= 0 */
+    int nq;                                  /* q-filter half length, 0 .. MAX_NQ */
     double q[2 * FUZZY_REPETITIVE_MAX_NQ + 1]; /* q_{-nq} .. q_{nq} (first 2 nq + 1 used) */
-    double kr;                          /* initial gain k_r(0), kr_min <= kr <= kr_max */
-    double kr_min, kr_max;              /* clamp interval inside the admissible range, >= 0 */
-    int tuning;                         /* 0: fixed gain, 1: fuzzy tuner */
-    double e_sets[6][3];                /* E triangles */
-    double de_sets[5][3];               /* dE triangles */
-    double out_sets[11][3];             /* output triangles on the universe */
-    int rules[5][6];                    /* Table 1: output-set index per (dE row, E column) */
-    double universe_lo, universe_hi;    /* output universe, lo < hi */
-    int universe_points;                /* 2 .. MAX_POINTS samples for the centroid */
-    double base;                        /* factor = base^u, > 1 */
-    double e_ref, de_ref;               /* normalisations (<= 0: see above) */
+    double kr;                               /* initial gain k_r(0), kr_min <= kr <= kr_max */
+    double kr_min;                           /* lower end of the clamp interval inside the admissible range, >= 0 */
+    double kr_max;                           /* upper end of the clamp interval, >= kr_min */
+    int tuning;                              /* 0: fixed gain, 1: fuzzy tuner */
+    double e_sets[6][3];                     /* E triangles */
+    double de_sets[5][3];                    /* dE triangles */
+    double out_sets[11][3];                  /* output triangles on the universe */
+    int rules[5][6];                         /* Table 1: output-set index per (dE row, E column) */
+    double universe_lo;                      /* output universe, lo < hi */
+    double universe_hi;                      /* output universe upper end */
+    int universe_points;                     /* 2 .. MAX_POINTS samples for the centroid */
+    double base;                             /* factor = base^u, > 1 */
+    double e_ref;                            /* normalisation of E (<= 0: see above) */
+    double de_ref;                           /* normalisation of dE (<= 0: see above) */
 } fuzzy_repetitive_config;
 
 typedef struct {
     fuzzy_repetitive_config cfg;             /* validated copy of the configuration */
-    double ur_ring[FUZZY_REPETITIVE_RING];    /* u_r history, slot k mod (N + nq + 1) */
-    double f_ring[FUZZY_REPETITIVE_RING];     /* f = G_f e history, same slots */
-    double e_past[FUZZY_REPETITIVE_MAX_GF];   /* e(k-1), e(k-2), ... */
-    double f_past[FUZZY_REPETITIVE_MAX_GF];   /* f(k-1), f(k-2), ... */
-    int length;                         /* N + nq + 1 */
-    int pos;                            /* slot of the current sample */
-    int in_period;                      /* samples seen in the current period */
-    long periods;                       /* completed periods */
-    double kr;                          /* gain in use */
-    double e_max, e_max_previous, e_first; /* max |e| this period, last period, first period */
+    double ur_ring[FUZZY_REPETITIVE_RING];   /* u_r history, slot k mod (N + nq + 1) */
+    double f_ring[FUZZY_REPETITIVE_RING];    /* f = G_f e history, same slots */
+    double e_past[FUZZY_REPETITIVE_MAX_GF];  /* e(k-1), e(k-2), ... */
+    double f_past[FUZZY_REPETITIVE_MAX_GF];  /* f(k-1), f(k-2), ... */
+    int length;                              /* N + nq + 1 */
+    int pos;                                 /* slot of the current sample */
+    int in_period;                           /* samples seen in the current period */
+    long periods;                            /* completed periods */
+    double kr;                               /* gain in use */
+    double e_max;                            /* max |e| this period */
+    double e_max_previous;                   /* max |e| last period */
+    double e_first;                          /* max |e| of the first period */
 } fuzzy_repetitive_state;
 
 /* Section IV: G_f from the exact model (26), fixed k_r from 0.3, N = 100, N2 = 1, k_r clamp [0.02, 1.98] */
@@ -95,8 +100,9 @@ int fuzzy_repetitive_reset(fuzzy_repetitive_state *s);
  * SYMREP_ERR_ARGUMENT on a null pointer. */
 int fuzzy_repetitive_step(fuzzy_repetitive_state *s, double e, double *ur);
 
-/* sizeof(fuzzy_repetitive_config) and sizeof(fuzzy_repetitive_state), for foreign-function callers. */
+/* sizeof(fuzzy_repetitive_config), for foreign-function callers. */
 long fuzzy_repetitive_config_size(void);
+/* sizeof(fuzzy_repetitive_state), for foreign-function callers. */
 long fuzzy_repetitive_state_size(void);
 
 /* The gain k_r currently in use (NaN for a null pointer). */

@@ -28,11 +28,12 @@ extern "C" {
 typedef int (*fuzzy_repetitive_simulation_controller)(void *context, int axis, double e, double *ur);
 
 typedef struct {
-    double dt;                 /* controller sample period, s (> 0) */
-    int substeps;              /* RK4 steps per sample (>= 1) */
-    long samples;              /* controller samples to simulate (>= 1) */
-    double mu_hat[4];          /* inertia estimate of (11), kg m^2, row-major 2x2 */
-    double q0[2], v0[2];       /* initial angles (rad) and velocities (rad/s) */
+    double dt;                               /* controller sample period, s (> 0) */
+    int substeps;                            /* RK4 steps per sample (>= 1) */
+    long samples;                            /* controller samples to simulate (>= 1) */
+    double mu_hat[4];                        /* inertia estimate of (11), kg m^2, row-major 2x2 */
+    double q0[2];                            /* initial angles, rad */
+    double v0[2];                            /* initial velocities, rad/s */
 } fuzzy_repetitive_simulation_config;
 
 /*
@@ -50,15 +51,15 @@ int fuzzy_repetitive_simulation_run(const fuzzy_repetitive_simulation_config *cf
 /* Context of fuzzy_repetitive_simulation_rc_controller: one fuzzy_repetitive_state per axis (initialised by
  * the caller) and an optional log of the gain in use after each sample, gain_log[2*k + axis]. */
 typedef struct {
-    fuzzy_repetitive_state axis[FUZZY_REPETITIVE_SIMULATION_AXES];
-    double *gain_log;          /* [2*samples] or NULL */
+    fuzzy_repetitive_state axis[FUZZY_REPETITIVE_SIMULATION_AXES]; /* one controller state per axis, initialised by the caller */
+    double *gain_log;                        /* [2*samples] or NULL */
     long count[FUZZY_REPETITIVE_SIMULATION_AXES]; /* samples stepped per axis (set to 0 before a run) */
 } fuzzy_repetitive_simulation_rc_context;
 
 /* Controller adapter for fuzzy_repetitive_step: context is a fuzzy_repetitive_simulation_rc_context. */
 int fuzzy_repetitive_simulation_rc_controller(void *context, int axis, double e, double *ur);
 
-/* sizeof(fuzzy_repetitive_simulation_rc_context), for foreign-function callers that allocate it. */
+/* sizeof(fuzzy_repetitive_simulation_rc_context), for foreign-function callers. */
 long fuzzy_repetitive_simulation_rc_context_size(void);
 
 #ifdef __cplusplus

@@ -4,6 +4,11 @@
  */
 #include "hinf_pid_controller.h"
 
+long hinf_pid_state_size(void)
+{
+    return (long)sizeof(hinf_pid_state);
+}
+
 int hinf_pid_init(hinf_pid_state *state, const double *k, const double *kp, const double *ki,
                    double gamma, const double *tau_max)
 {

@@ -35,14 +35,17 @@ extern "C" {
  * write the fields directly (the step assumes they passed the init checks).
  */
 typedef struct {
-    double k[HINF_PID_JOINTS];        /* diagonal of K, N m s/rad, > 0 */
-    double kp[HINF_PID_JOINTS];       /* diagonal of K_P, 1/s, > 0 */
-    double ki[HINF_PID_JOINTS];       /* diagonal of K_I, 1/s^2, > 0, kp^2 > 2 ki */
-    double gamma;                        /* L2 gain, sqrt(rad/(N m s)), > 0 */
-    double tau_max[HINF_PID_JOINTS];  /* torque limits, N m, > 0 (unused when saturate == 0) */
-    int saturate;                        /* 1: clamp tau to +-tau_max with anti-windup; 0: no limits */
-    double z[HINF_PID_JOINTS];        /* integral of e, rad s */
+    double k[HINF_PID_JOINTS];               /* diagonal of K, N m s/rad, > 0 */
+    double kp[HINF_PID_JOINTS];              /* diagonal of K_P, 1/s, > 0 */
+    double ki[HINF_PID_JOINTS];              /* diagonal of K_I, 1/s^2, > 0, kp^2 > 2 ki */
+    double gamma;                            /* L2 gain, sqrt(rad/(N m s)), > 0 */
+    double tau_max[HINF_PID_JOINTS];         /* torque limits, N m, > 0 (unused when saturate == 0) */
+    int saturate;                            /* 1: clamp tau to +-tau_max with anti-windup; 0: no limits */
+    double z[HINF_PID_JOINTS];               /* integral of e, rad s */
 } hinf_pid_state;
+
+/* sizeof(hinf_pid_state), for foreign-function callers. */
+long hinf_pid_state_size(void);
 
 /*
  * Check the gains and store them; z = 0. tau_max may be NULL (no saturation), else

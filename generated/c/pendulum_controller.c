@@ -10,6 +10,11 @@
 /* mode switch of (7): learning iff |z| < eps */
 #define PENDULUM_CONTROLLER_EPS 0.5
 
+long pendulum_controller_state_size(void)
+{
+    return (long)sizeof(pendulum_controller_state);
+}
+
 int pendulum_controller_init(pendulum_controller_state *state)
 {
     int i;

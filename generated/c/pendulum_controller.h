@@ -53,9 +53,12 @@ extern "C" {
  * (model input unit, e.g. N m) and the index of the next slot. Initialise with pendulum_controller_init.
  */
 typedef struct {
-    double memory[PENDULUM_CONTROLLER_BUFFER];  /* learning memory u_i(t - T), one period, model input unit */
-    int head;                           /* slot of the current sample, 0 <= head < BUFFER */
+    double memory[PENDULUM_CONTROLLER_BUFFER]; /* learning memory u_i(t - T), one period, model input unit */
+    int head;                                /* slot of the current sample, 0 <= head < BUFFER */
 } pendulum_controller_state;
+
+/* sizeof(pendulum_controller_state), for foreign-function callers. */
+long pendulum_controller_state_size(void);
 
 /* Zero the learning memory and start at phase 0. Returns SYMREP_OK or SYMREP_ERR_ARGUMENT (NULL). */
 int pendulum_controller_init(pendulum_controller_state *state);
