@@ -57,3 +57,46 @@ install: build/libsymrep.a build/libsymrep.so
 	$(INSTALL) -m 644 build/libsymrep.a $(DESTDIR)$(PREFIX)/lib/
 	$(INSTALL) -m 755 build/libsymrep.so $(DESTDIR)$(PREFIX)/lib/
 	$(INSTALL) -m 644 symrep.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/
+
+# Cortex-M4F test image: the library, start-up code and linker script of target/cortex_m4/ and a
+# test data file (recorded inputs and host outputs, rendered by symrep.runtime.target_test_data),
+# run on qemu-system-arm's mps2-an386 (Cortex-M4) with semihosting; its host twin prints the same.
+#   make cortex-m4-test TEST_DATA=cases.c  -> $(TEST_BUILD)/symrep_test.elf
+#   make cortex-m4-run  TEST_DATA=cases.c  -> runs it (exit status: number of failed cases)
+#   make host-test      TEST_DATA=cases.c  -> $(TEST_BUILD)/symrep_test_host (the same harness)
+TEST_DATA ?= build/test_data.c
+TEST_BUILD ?= build/cortex-m4-test
+TARGET_DIR = target/cortex_m4
+QEMU ?= qemu-system-arm
+QEMU_FLAGS = -machine mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
+	-semihosting-config enable=on,target=native
+ARM_LDFLAGS = -T $(TARGET_DIR)/link.ld -nostartfiles --specs=nano.specs --specs=rdimon.specs \
+	-Wl,--gc-sections
+TEST_HEADERS = $(wildcard c/*.h) $(TARGET_DIR)/symrep_test.h
+ARM_TEST_OBJECTS = $(TEST_BUILD)/startup.o $(TEST_BUILD)/test_main.o $(TEST_BUILD)/test_data.o
+
+.PHONY: cortex-m4-test cortex-m4-run host-test test-data-required
+test-data-required:
+	@test -f "$(TEST_DATA)" || { echo "no test data $(TEST_DATA): pass TEST_DATA=cases.c (rendered by symrep.runtime.target_test_data)" >&2; exit 2; }
+
+$(TEST_BUILD)/%.o: $(TARGET_DIR)/%.c $(TEST_HEADERS)
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(CFLAGS_STRICT) $(ARM_FLAGS) -Ic -I$(TARGET_DIR) -c $< -o $@
+
+$(TEST_BUILD)/test_data.o: test-data-required $(TEST_HEADERS)
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(CFLAGS_STRICT) $(ARM_FLAGS) -Ic -I$(TARGET_DIR) -c $(TEST_DATA) -o $@
+
+$(TEST_BUILD)/symrep_test.elf: $(ARM_TEST_OBJECTS) $(ARM_OBJECTS) $(TARGET_DIR)/link.ld
+	$(ARM_CC) $(ARM_FLAGS) $(ARM_LDFLAGS) -o $@ $(ARM_TEST_OBJECTS) $(ARM_OBJECTS) -lm
+
+cortex-m4-test: $(TEST_BUILD)/symrep_test.elf
+	$(ARM_SIZE) $<
+
+cortex-m4-run: $(TEST_BUILD)/symrep_test.elf
+	$(QEMU) $(QEMU_FLAGS) -kernel $<
+
+host-test: test-data-required build/libsymrep.a
+	@mkdir -p $(TEST_BUILD)
+	$(CC) $(CFLAGS_STRICT) $(CFLAGS) -Ic -I$(TARGET_DIR) -o $(TEST_BUILD)/symrep_test_host \
+		$(TARGET_DIR)/test_main.c $(TEST_DATA) build/libsymrep.a -lm

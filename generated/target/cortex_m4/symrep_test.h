@@ -8,7 +8,7 @@
 /*
  * Test harness of the generated library, built for the host and for the Cortex-M4F image.
  * A test data file (rendered from templates/target/cortex_m4/test_data.c.jinja by
- * symrep.codegen.target_test_data) defines the cases: recorded inputs, the host's outputs and an
+ * symrep.runtime.target_test_data) defines the cases: recorded inputs, the host's outputs and an
  * accepted distance in units in the last place (ulp) of the function's precision.
  */
 
