@@ -17,7 +17,8 @@ def load(model):
     Parameters
     ----------
     model : str or pathlib.Path
-        A shipped model name (``symrep.models.available_models()``) or a path to a TOML model file.
+        A shipped model name (``symrep.models.available_models()``), a path to a TOML model file
+        or a path to a URDF file (a serial chain read by pinocchio).
 
     Returns
     -------

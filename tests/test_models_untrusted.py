@@ -22,6 +22,9 @@ from symrep.models.loading import available_models, parse_document, resolve_mode
 
 PACKAGE = Path(__file__).resolve().parents[1] / "symrep"
 SHIPPED = available_models()
+# The per-leaf sweeps below load the file once per (leaf, value): the Panda (7 joints imported from
+# URDF) has exactly the UR5's tables and keys, and would add ~1 min of CI for no new field.
+PER_LEAF = [name for name in SHIPPED if name != "panda"]
 X1, X2 = sp.Symbol("x1", real=True), sp.Symbol("x2", real=True)
 VARIABLES = {"x1": X1, "x2": X2}
 
@@ -255,7 +258,7 @@ def test_a_com_of_1e200_is_refused_with_the_range():
     assert "|x| <= 1000" in str(errors[0])
 
 
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("name", PER_LEAF)
 def test_every_numeric_field_is_bounded(name):
     doc = document(name)
     numeric = [(p, v) for p, v in leaves(doc) if isinstance(v, (int, float)) and not isinstance(v, bool)]
@@ -270,7 +273,7 @@ def test_every_numeric_field_is_bounded(name):
                                           else dotted(path)) for e in errors), (path, [str(e) for e in errors])
 
 
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("name", PER_LEAF)
 def test_any_value_of_any_type_gives_model_error_or_loads(name):
     doc = document(name)
     weird = ["", "x1 +", [], [[]], {}, {"a": 1}, True, 10**400, -0.0, math.nan, math.inf,

@@ -130,3 +130,19 @@ def test_nan_is_not_silently_accepted_anywhere_numeric(tmp_path):
                 load_model(path)
             replaced += 1
     assert replaced == 2 * (3 + 3 + 1 + 3 + 9 + 2)  # per joint: origin, axis, mass, com, inertia, friction
+
+
+def test_issue_11_tables_report_every_problem_in_one_load(tmp_path):
+    puma = resolve_model_path("puma560").read_text()
+    assert 'dh_convention = "standard"' in puma and "coulomb_negative" in puma and "[dh.drive]" in puma
+    bad = (puma.replace('dh_convention = "standard"', 'dh_convention = "craig"')
+               .replace("[dh.drive]", "[dh.drive]\ngear_ration = 2.0", 1)
+               .replace("  coulomb_negative =", "  coulomb = 1.0\n  coulomb_negative =", 1))
+    path = tmp_path / "puma.toml"
+    path.write_text(bad)
+    with pytest.raises(ModelError) as caught:
+        load_model(path)
+    lines = [str(e) for e in caught.value.errors]
+    assert any(line.startswith("model.dh_convention") and "['standard', 'modified']" in line for line in lines)
+    assert any("unknown key 'gear_ration'" in line and "did you mean 'gear_ratio'?" in line for line in lines)
+    assert any(".friction.coulomb" in line and "coulomb_positive" in line for line in lines)

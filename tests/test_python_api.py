@@ -4,6 +4,7 @@ import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -212,6 +213,18 @@ def test_a_failing_build_raises_with_the_compiler_output_and_leaves_no_entry(tmp
 def test_an_invalid_model_raises_model_error(tmp_path):
     with pytest.raises(symrep.ModelError, match="model: must be one of"):
         symrep.compile("no_such_model", cache_dir=tmp_path)
+
+
+def test_a_urdf_path_compiles_like_a_toml_model(cache):
+    # the serial-robot route (numbers folded) through the same extension; pinocchio is the oracle
+    from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
+
+    urdf = Path(__file__).resolve().parent / "data" / "tilted_arm.urdf"
+    arm, oracle = symrep.compile(urdf, cache_dir=cache), PinocchioDynamics(symrep.load(urdf))
+    q, v, a = RNG.uniform(-3, 3, (3, 3))
+    tau, expected = arm.inverse_dynamics(q, v, a), oracle.inverse_dynamics(q, v, a)
+    assert np.max(np.abs(tau - expected)) <= 1e-12 * np.max(np.abs(expected))
+    assert np.max(np.abs(arm.mass_matrix(q) - oracle.M(q))) <= 1e-12 * np.max(np.abs(oracle.M(q)))
 
 
 def test_status_meaning_of_singular_reads_as_the_failure():

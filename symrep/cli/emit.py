@@ -29,7 +29,7 @@ def register(subparsers):
                                    "in the folder's symrep manifest.json are replaced or removed. "
                                    "Deterministic: the same bytes every run.")
     parser.add_argument("models", nargs="*", metavar="MODEL",
-                        help="shipped model name or path to a TOML file; its kind's units are emitted")
+                        help="shipped model name or path to a TOML or URDF file; its kind's units are emitted")
     parser.add_argument("--all", action="store_true", help="emit every unit (the committed tree)")
     parser.add_argument("--unit", action="append", default=[], choices=_application_units(),
                         help="also emit this application's own units (controllers, loops)")
@@ -54,7 +54,7 @@ def _selected(args):
         return (len(committed_units(APPLICATIONS)), lambda: build_committed_units(APPLICATIONS),
                 renames(APPLICATIONS))
     if not args.models and not args.unit:
-        raise SymrepError("emit: give --all, a MODEL (shipped name or .toml path) or --unit APP")
+        raise SymrepError("emit: give --all, a MODEL (shipped name, .toml or .urdf path) or --unit APP")
     apps = {app.name: app for app in APPLICATIONS}
 
     def build():

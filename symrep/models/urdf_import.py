@@ -113,13 +113,18 @@ def urdf_document(path, tip=None, locks=None, name=None, gravity=None, exact_ang
     """
     import pinocchio as pin
 
+    from symrep.models.loading import MAX_FILE_BYTES
+
     path = Path(path)
     if not path.is_file():
         raise ModelError("urdf", "must be an existing URDF file", str(path))
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise ModelError("file", f"must be at most {MAX_FILE_BYTES} bytes", None, str(path))
     try:
         full = pin.buildModelFromUrdf(str(path))
     except Exception as exc:   # pinocchio raises ValueError/RuntimeError on malformed URDF
-        raise ModelError("urdf", f"must be a URDF pinocchio can read ({exc})", None, str(path)) from exc
+        reason = " ".join(str(exc).split())[:300]
+        raise ModelError("urdf", f"must be a URDF pinocchio can read ({reason})", None, str(path)) from None
     model, tip = _reduced(full, tip, dict(locks or {}), str(path))
     for j in range(2, model.njoints):
         if model.parents[j] != j - 1:

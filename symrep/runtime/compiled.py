@@ -82,7 +82,7 @@ def compile(model, cache_dir=None):  # noqa: A001 - the public name the API docu
     Parameters
     ----------
     model : str, pathlib.Path or model object
-        A shipped model name (``"scara"``), a path to a TOML model file, or a model from
+        A shipped model name (``"scara"``), a path to a TOML (or URDF) model file, or a model from
         :func:`symrep.load`.
     cache_dir : str or pathlib.Path, optional
         Cache folder (default :func:`cache_root`).
