@@ -19,7 +19,10 @@ STRICT = ("-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic")
 
 
 def _stateless(entry):
-    args = [{"name": p["name"], "role": "in", "size": _size(p["shape"])} for p in entry["inputs"]]
+    # an input port may carry a valid "example" (e.g. a solver's home pose): the ordinary calls
+    # start from it, as for a controller call's arguments
+    args = [{"name": p["name"], "role": "in", "size": _size(p["shape"]),
+             **({"example": p["example"]} if "example" in p else {})} for p in entry["inputs"]]
     args += [{"name": p["name"], "role": "out", "size": _size(p["shape"])} for p in entry["outputs"]]
     return _normalised({"c_symbol": entry["c_symbol"], "role": "function", "args": args})
 

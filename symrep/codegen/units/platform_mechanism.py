@@ -15,6 +15,7 @@ from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.kinematics.platform_closure import symbolic_platform
+from symrep.kinematics.platform_ik import ik
 from symrep.models import load_model
 from symrep.models.platform_mechanism import CONVENTIONS
 
@@ -150,20 +151,30 @@ def _solve_context(model, sim):
     }
 
 
+def _home_example(model):
+    """(home pose, its actuator values): the valid example inputs the fuzz harness starts from."""
+    pose = [float(model.home_of(c)) for c in model.free]
+    return pose, [float(v) for v in ik(model, pose).values]
+
+
 def solver_entries(model):
-    """Manifest records of the template functions (same stateless ABI as the generated header)."""
+    """Manifest records of the template functions (same stateless ABI as the generated header);
+    every input carries a valid ``example`` (the home pose and its IK)."""
     p, n = model.name, len(model.legs)
+    home, q_home = _home_example(model)
     vec = lambda name, size, unit, what: {"name": name, "shape": [size, 1], "layout": f"vector[{size}]",  # noqa: E731
                                           "unit": unit, "description": what}
     return [
         {"name": f"{p}_forward_kinematics", "c_symbol": f"{p}_forward_kinematics", "header": f"c/{p}_solve.h",
          "casadi_file": f"casadi/{p}_forward_kinematics.casadi",
          "doc": f"damped Newton on the loop closure, at most {NEWTON_ITERATIONS} iterations, branch checked",
-         "inputs": [vec("q", n, "rad or m", "actuators"), vec("guess", n, "m, rad", "starting pose")],
+         "inputs": [{**vec("q", n, "rad or m", "actuators"), "example": q_home},
+                    {**vec("guess", n, "m, rad", "starting pose"), "example": home}],
          "outputs": [vec("pose", n, "m, rad", "pose"), vec("info", 2, "1, m^2", "(iterations, max |f|)")]},
         {"name": f"{p}_forward_jacobian", "c_symbol": f"{p}_forward_jacobian", "header": f"c/{p}_solve.h",
          "doc": "J_fk = -A^-1 B and the Hadamard ratio of A",
-         "inputs": [vec("pose", n, "m, rad", "pose"), vec("q", n, "rad or m", "actuators")],
+         "inputs": [{**vec("pose", n, "m, rad", "pose"), "example": home},
+                    {**vec("q", n, "rad or m", "actuators"), "example": q_home}],
          "outputs": [{"name": "J_fk", "shape": [n, n], "layout": f"row-major {n}x{n}", "unit": "pose/actuator",
                       "description": "dpose/dq"}, vec("measure", 1, "1", "|det A| / prod |A_i.|")]},
     ]
