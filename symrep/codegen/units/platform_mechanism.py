@@ -14,6 +14,7 @@ from symrep.codegen.emit import banner_context
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
+from symrep.codegen.units.serial_chain import origin_of
 from symrep.kinematics.platform_closure import symbolic_platform
 from symrep.kinematics.platform_ik import ik
 from symrep.models import load_model
@@ -186,7 +187,7 @@ def build_unit(model_ref):
     model = load_model(model_ref)
     sim = symbolic_platform(model)
     specs = platform_functions(model)
-    origin = f"model {model.name} ({model.path})"
+    origin = origin_of(model)   # repository-relative: the banner must not depend on the checkout
     context = _solve_context(model, sim)
     closure = casadi_function(specs[f"{model.name}_loop_closure"])
     fk = forward_kinematics_casadi(closure, model, f"{model.name}_forward_kinematics")
