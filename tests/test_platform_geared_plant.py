@@ -28,6 +28,8 @@ def test_gravity_is_held_through_the_reducer_and_the_rotor_adds_inertia():
 
 
 def test_short_closed_loop_rows_run():
-    out = rows(geared_plant(), 50.0, dt=1e-4, duration=0.05)
+    # 100 steps per row: enough to run every row's controller through the geared plant (the
+    # figures of the full 2 s runs are in docs/parallel_mechanisms.md; 0.05 s cost ~70 s of CI)
+    out = rows(geared_plant(), 50.0, dt=1e-4, duration=0.01)
     assert len(out) == 12
     assert all(r["error"] is None and np.isfinite(r["x_norm"]) for r in out)

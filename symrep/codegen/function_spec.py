@@ -50,12 +50,16 @@ class Port:
         Physical unit of every element, e.g. ``rad`` or ``N m``.
     description : str
         What the elements mean, e.g. ``joint angles (theta1, theta2)``.
+    example : tuple of float, optional
+        A valid input (row-major), listed in the manifest: the fuzz harness starts its ordinary
+        calls from it when random inputs would almost never be in the domain.
     """
 
     name: str
     value: sp.Matrix
     unit: str
     description: str
+    example: tuple = None
 
     def __post_init__(self):
         if not _IDENTIFIER.match(self.name) or _RESERVED.match(self.name):

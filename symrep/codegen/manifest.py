@@ -10,8 +10,11 @@ from symrep.codegen.status import STATUSES
 
 
 def _port(port):
-    return {"name": port.name, "shape": list(port.shape), "layout": port.layout(),
-            "unit": port.unit, "description": port.description}
+    record = {"name": port.name, "shape": list(port.shape), "layout": port.layout(),
+              "unit": port.unit, "description": port.description}
+    if port.example is not None:
+        record["example"] = [float(v) for v in port.example]
+    return record
 
 
 def function_entry(unit, lowered):

@@ -25,14 +25,15 @@ RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
 MAX_STEP = 0.25              # m or rad, damping bound of one Newton step
 
 
-def pose_port(sim):
+def pose_port(sim, example=None):
     names = ", ".join(str(s) for s in sim.pose)
-    return Port("pose", sim.pose, "m, rad", f"free pose coordinates ({names})")
+    return Port("pose", sim.pose, "m, rad", f"free pose coordinates ({names})", example)
 
 
-def actuator_port(model, sim):
+def actuator_port(model, sim, example=None):
     units = ", ".join(("rad" if leg.type == "RSS" else "m") for leg in model.legs)
-    return Port("q", sim.q, "rad or m", f"actuators, crank angle (RSS) or length (UPS/SPS) per leg: ({units})")
+    return Port("q", sim.q, "rad or m", f"actuators, crank angle (RSS) or length (UPS/SPS) per leg: ({units})",
+                example)
 
 
 @lru_cache(maxsize=None)
@@ -40,7 +41,8 @@ def platform_functions(model):
     """FunctionSpecs ``{name: spec}`` of the kinematics of ``model`` (numbers substituted)."""
     sim = symbolic_platform(model)
     p = model.name
-    pose_in, q_in = pose_port(sim), actuator_port(model, sim)
+    home, q_home = _home_example(model)
+    pose_in, q_in = pose_port(sim, tuple(home)), actuator_port(model, sim, tuple(q_home))
     conditions = tuple(DomainCondition(expr, status, message, strict)
                        for leg in sim.legs for expr, status, strict, message in leg.conditions)
     specs = {}
