@@ -35,7 +35,12 @@ def test_wheel_install_emits_and_builds_from_another_directory(tmp_path):
     python = venv / "bin" / "python"
     purelib = subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                              check=True, capture_output=True, text=True).stdout.strip()
-    Path(purelib, "test_env.pth").write_text("\n".join(site.getsitepackages()) + "\n")
+    # Every folder this interpreter imports from (site-packages, and the cmeel prefix that pin's
+    # own .pth adds, which a plain site-packages line would not bring), except any holding a
+    # `symrep` package: the wheel's symrep must be the one imported.
+    folders = [p for p in dict.fromkeys(site.getsitepackages() + sys.path)
+               if p and Path(p).is_dir() and not Path(p, "symrep").is_dir()]
+    Path(purelib, "test_env.pth").write_text("\n".join(folders) + "\n")
     subprocess.run([str(python), "-m", "pip", "install", "--no-deps", "-q", str(wheel)], check=True)
 
     work = tmp_path / "elsewhere"
