@@ -3,8 +3,8 @@
 A model may give a function such as ``g(x) = 1.5 + 0.5*cos(x1)`` as a string. The text is parsed
 with :func:`ast.parse` (which only builds a syntax tree, it runs nothing) and the tree is walked
 node by node: only the nodes of the grammar below are turned into SymPy objects, anything else is
-refused with a :class:`ModelError` naming the field and the offending token. No ``eval``,
-``exec``, ``sympify`` or ``parse_expr`` ever sees the text. Grammar (``docs/models.md``)::
+refused with a :class:`ModelError` naming the field and the offending token. No evaluator or
+SymPy string parser ever sees the text. Grammar (``docs/models.md``)::
 
     expr   := number | name | expr op expr | ('-' | '+') expr | '(' expr ')'
             | function '(' expr ')' | 'atan2' '(' expr ',' expr ')' | expr '**' exponent
