@@ -170,6 +170,7 @@ def emit_single(out):
                "--out", str(out)]
     for unit in SINGLE_UNITS:
         command += ["--unit", unit]
+    out.parent.mkdir(parents=True, exist_ok=True)   # emit creates the folder, not its parents
     subprocess.run(command, check=True)
     return out
 

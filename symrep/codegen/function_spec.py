@@ -59,6 +59,9 @@ class Port:
     example : tuple of float, optional
         A valid input (row-major), listed in the manifest: the fuzz harness starts its ordinary
         calls from it when random inputs would almost never be in the domain.
+    range : tuple of (float, float), optional
+        The documented ``(low, high)`` of each element (row-major), listed in the manifest: the
+        ranges over which the target tests and the single-precision error draw their inputs.
     """
 
     name: str
@@ -66,6 +69,7 @@ class Port:
     unit: str
     description: str
     example: tuple = None
+    range: tuple = None
 
     def __post_init__(self):
         if not _IDENTIFIER.match(self.name) or _RESERVED.match(self.name):

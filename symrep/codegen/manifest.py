@@ -15,6 +15,8 @@ def _port(port):
               "unit": port.unit, "description": port.description}
     if port.example is not None:
         record["example"] = [float(v) for v in port.example]
+    if port.range is not None:
+        record["range"] = [[float(low), float(high)] for low, high in port.range]
     return record
 
 

@@ -13,11 +13,15 @@ Ranges (the model files and papers give them where they exist; otherwise stated 
 * H-infinity PID (Hong 2007): gains over the paper's Tables 1 and 2 (k in [2, 80], gamma in
   [0.07, 0.28], K_P in [30, 60], K_I in [120, 240]); |e| <= 0.1 rad, |e'| <= 1 rad/s, |z| <= 0.1.
 * Pendulum (nonlinear_repetitive): x in the model's region ([-2, 2] rad x [-4, 4] rad/s), t in [0, 20] s.
+* Platform mechanisms (``platform_mechanism`` kind): pose within the model's declared ``[pose.range]``
+  (listed as the pose port's ``range`` in the manifest), actuators q = IK(pose), the FK's starting
+  guess at the home pose (the port's manifest ``example``).
 """
 
 import math
 import re
 import struct
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -73,11 +77,23 @@ class Case:
         return self.inputs.shape[0]
 
 
-def _model_of(name):
-    for model in sorted(_RANGES, key=len, reverse=True):
-        if name.startswith(model + "_"):
-            return model
-    raise KeyError(f"{name}: no documented input ranges")
+def _model_of(name, units):
+    """The model of a unit-group function (e.g. a solver) without a ``model`` field: its unit's."""
+    for unit_name in sorted(units, key=len, reverse=True):
+        if name.startswith(unit_name + "_"):
+            return units[unit_name].get("model", unit_name)
+    raise KeyError(f"{name}: no unit of the manifest")
+
+
+def _bounds(entry, port, ranges):
+    """``(low, high)`` of ``port``: its documented range in the manifest (e.g. a platform's declared
+    pose range), else the range stated in this module for its model."""
+    if "range" in port:
+        low, high = zip(*port["range"])
+        return low, high
+    if port["name"] in ranges:
+        return ranges[port["name"]]
+    raise KeyError(f"{entry['name']}: input {port['name']!r} has no documented range")
 
 
 def _draw(rng, bounds, size):
@@ -112,12 +128,17 @@ def uses_libm(generated_dir, function, seen=None):
 
 
 def function_case(entry, steps, rng, generated_dir):
-    """Case of a stateless function of the manifest, inputs drawn over the model's ranges."""
+    """Case of a stateless function of the manifest, inputs drawn over the documented ranges; the
+    actuator inputs of a mechanism with an inverse kinematics are its IK of the drawn pose, and an
+    input with neither a range nor an IK (a solver's starting guess) is its manifest example."""
     name = entry["name"]
-    model = _model_of(name)
-    ranges = _RANGES[model]
-    derived = model == "motion_simulator" and any(p["name"] in _FROM_POSE for p in entry["inputs"])
-    ik = NativeFunction(f"{model}_inverse_kinematics", generated_dir) if derived else None
+    entries = function_entries(generated_dir)
+    model = entry.get("model") or _model_of(name, manifest(generated_dir)["units"])
+    ranges = _RANGES.get(model, {})
+    ik_name = f"{model}_inverse_kinematics"
+    derived = ik_name in entries and any(p["name"] in _FROM_POSE for p in entry["inputs"])
+    ik = NativeFunction(ik_name, generated_dir) if derived else None
+    ik_pose = next(p for p in entries[ik_name]["inputs"] if p["name"] == "pose") if derived else None
     rows = []
     while len(rows) < steps:
         values, pose = {}, None
@@ -125,21 +146,24 @@ def function_case(entry, steps, rng, generated_dir):
             size = port["shape"][0] * port["shape"][1]
             if ik is not None and port["name"] in _FROM_POSE:
                 continue
+            if port["name"] not in ranges and "range" not in port and "example" in port:
+                values[port["name"]] = np.array(port["example"], dtype=float)
+                continue
             if port["name"] == "mu_hat":   # the fuzzy repetitive loop's estimate: 1.1 M(q) of the SCARA (Section IV)
                 (M,), _ = NativeFunction("scara_mass_matrix", generated_dir)(_draw(rng, ranges["q"], 2))
                 values["mu_hat"] = 1.1 * M.reshape(-1)
                 continue
-            values[port["name"]] = _draw(rng, ranges[port["name"]], size)
+            values[port["name"]] = _draw(rng, _bounds(entry, port, ranges), size)
             if port["name"] == "pose":
                 pose = values["pose"]
         if ik is not None:
             if pose is None:
-                pose = _draw(rng, ranges["pose"], 2)
-            (theta1, _, _), status = ik(pose)
+                pose = _draw(rng, _bounds(entries[ik_name], ik_pose, ranges), ik_pose["shape"][0])
+            outputs, status = ik(pose)
             if status != "SYMREP_OK":
                 continue
             for port_name in _FROM_POSE:
-                values[port_name] = theta1.reshape(-1)
+                values[port_name] = outputs[0].reshape(-1)
         rows.append(np.concatenate([values[p["name"]] for p in entry["inputs"]]))
     sizes = lambda ports: tuple(p["shape"][0] * p["shape"][1] for p in ports)  # noqa: E731
     return Case(name=name, kind="function", inputs=np.array(rows), header=entry["header"][2:],
@@ -192,11 +216,14 @@ def controller_cases(steps, rng, generated_dir):
 
 def default_cases(generated_dir, steps=6, seed=20240601, names=None):
     """Every stateless function of the manifest, the controllers and the closed loop."""
-    rng = np.random.default_rng(seed)
-    cases = [function_case(entry, steps, rng, generated_dir)
+    # one random stream per function (seeded by its name): a function's inputs do not change when
+    # other functions are added to the tree, so recorded measurements stay reproducible
+    stream = lambda name: np.random.default_rng([seed, zlib.crc32(name.encode())])  # noqa: E731
+    cases = [function_case(entry, steps, stream(name), generated_dir)
              for name, entry in function_entries(generated_dir).items()
              if names is None or name in names]
-    return cases + [c for c in controller_cases(steps, rng, generated_dir) if names is None or c.name in names]
+    controllers = controller_cases(steps, stream("controllers"), generated_dir)
+    return cases + [c for c in controllers if names is None or c.name in names]
 
 
 def _c_double(x):

@@ -26,9 +26,9 @@ RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
 MAX_STEP = 0.25              # m or rad, damping bound of one Newton step
 
 
-def pose_port(sim, example=None):
+def pose_port(sim, example=None, ranges=None):
     names = ", ".join(str(s) for s in sim.pose)
-    return Port("pose", sim.pose, "m, rad", f"free pose coordinates ({names})", example)
+    return Port("pose", sim.pose, "m, rad", f"free pose coordinates ({names})", example, ranges)
 
 
 def actuator_port(model, sim, example=None):
@@ -43,7 +43,8 @@ def platform_functions(model):
     sim = symbolic_platform(model)
     p = model.name
     home, q_home = _home_example(model)
-    pose_in, q_in = pose_port(sim, tuple(home)), actuator_port(model, sim, tuple(q_home))
+    pose_in = pose_port(sim, tuple(home), tuple(model.ranges))   # the declared [pose.range]
+    q_in = actuator_port(model, sim, tuple(q_home))
     conditions = tuple(DomainCondition(expr, status, message, strict)
                        for leg in sim.legs for expr, status, strict, message in leg.conditions)
     specs = {}
@@ -176,7 +177,8 @@ def solver_entries(model):
          "outputs": [vec("pose", n, "m, rad", "pose"), vec("info", 2, "1, m^2", "(iterations, max |f|)")]},
         {"name": f"{p}_forward_jacobian", "c_symbol": f"{p}_forward_jacobian", "header": f"c/{p}_solve.h",
          "doc": "J_fk = -A^-1 B and the Hadamard ratio of A",
-         "inputs": [{**vec("pose", n, "m, rad", "pose"), "example": home},
+         "inputs": [{**vec("pose", n, "m, rad", "pose"), "example": home,
+                     "range": [[float(low), float(high)] for low, high in model.ranges]},
                     {**vec("q", n, "rad or m", "actuators"), "example": q_home}],
          "outputs": [{"name": "J_fk", "shape": [n, n], "layout": f"row-major {n}x{n}", "unit": "pose/actuator",
                       "description": "dpose/dq"}, vec("measure", 1, "1", "|det A| / prod |A_i.|")]},
