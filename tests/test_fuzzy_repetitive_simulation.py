@@ -2,6 +2,7 @@
 independent NumPy loop, and the convergence-time / envelope measures."""
 
 import numpy as np
+import pytest
 import sympy as sp
 
 from symrep.runtime.native import NativeFunction
@@ -54,3 +55,30 @@ def test_convergence_time_is_the_last_exceedance_and_envelope_is_per_period():
     fine = np.arange(2 * 100 * 2 * 2, dtype=float).reshape(-1, 2)   # 2 periods x 2 substeps
     env = envelope(fine, 2)
     assert env.shape == (2, 2) and env[1, 1] == fine[-1, 1] and env[0, 0] == fine[199, 0]
+
+
+def test_friction_free_plant_tree_is_the_scara_without_friction(tmp_path):
+    # The variant's tree holds its own plant: same links (M equal to the shipped SCARA's), and
+    # forward dynamics differing from the Pelican plant's by exactly M^-1 F(v).
+    from symrep.apps.fuzzy_repetitive.plant_variants import FRICTION_FREE, plant_tree
+
+    folder = plant_tree(FRICTION_FREE, tmp_path / "ff")
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        q, v, tau = rng.uniform(-np.pi, np.pi, 2), rng.uniform(-2, 2, 2), rng.uniform(-10, 10, 2)
+        (M_free,), status = NativeFunction("scara_friction_free_mass_matrix", folder)(q)
+        (M,), _ = NativeFunction("scara_mass_matrix")(q)
+        assert status == "SYMREP_OK" and np.allclose(M_free, M, rtol=1e-12, atol=0)
+        (a_free,), _ = NativeFunction("scara_friction_free_forward_dynamics", folder)(q, v, tau)
+        (a,), _ = NativeFunction("scara_forward_dynamics")(q, v, tau)
+        (friction,), _ = NativeFunction("scara_friction")(v)
+        # M (a_free - a) = F(v); 1e-10: two solves with M (condition number up to ~50) in between
+        lhs = M.reshape(2, 2) @ (a_free - a).ravel()
+        assert np.allclose(lhs, friction.ravel(), rtol=1e-10, atol=1e-10 * np.max(np.abs(friction)))
+    # Theorem 2's linear analysis on a friction-free plant: the exact fixed-gain envelope shrinks
+    # by 1 - k_r = 0.7 a period (2 % tolerance: the plant is nonlinear, M(q) varies along the path).
+    result = run_native("exact", "fixed", 5, 160, folder)
+    decay = envelope(result["e_fine"], 160)
+    ratio = decay[2:5] / decay[1:4]
+    assert np.all(np.abs(ratio - 0.7) < 0.02), ratio
+    assert mu_hat(folder) == pytest.approx(mu_hat(), rel=1e-12)

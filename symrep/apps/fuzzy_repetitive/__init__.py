@@ -8,7 +8,8 @@ Korea, paper 98-35S-3-9 (vol. 35-S, no. 3), 1998.
 Here: the design numbers (22)-(27) (:mod:`.design`), the paper's obligations (:mod:`.obligations`),
 the emitted controller and simulation loop (:mod:`.units`), the Section IV reproduction
 (:mod:`.reproduction`, :mod:`.plots`, :mod:`.numpy_loop`, :mod:`.native`) and the SCARA model
-(``models/scara.toml``). Documentation: ``docs/apps/fuzzy_repetitive.md``.
+(``models/scara.toml``; ``models/scara_friction_free.toml``, the same arm without friction, is the
+reproduction's second plant, :mod:`.plant_variants`). Documentation: ``docs/apps/fuzzy_repetitive.md``.
 """
 
 from symrep.application import Application, DemoStep, lazy
@@ -23,7 +24,7 @@ APPLICATION = Application(
     title="fuzzy-tuned repetitive control of the SCARA, four cases",
     citation=CITATION,
     docs="docs/apps/fuzzy_repetitive.md",
-    models=("scara",),
+    models=("scara", "scara_friction_free"),
     checked_models=("scara",),
     emitted_models=("scara",),
     obligations=lazy("symrep.apps.fuzzy_repetitive.obligations", "obligations"),

@@ -15,7 +15,7 @@ import numpy as np
 
 from symrep.simulation.params import Param, parse_params
 from symrep.simulation.progress import no_progress
-from symrep.runtime.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction, manifest
 from symrep.control.repetitive_controller import DiscreteRepetitiveController
 from symrep.apps.fuzzy_repetitive.design import PERIOD, SAMPLE_TIME, controller_designs
 from symrep.errors import SymrepError
@@ -43,6 +43,10 @@ PARAMS = (
     Param("sil", "int", 1, 0, 1, doc="also drive the C loop with the Python controller"),
     Param("numpy_baseline", "int", 0, 0, 1, doc="time the NumPy loop (speed baseline)"),
     Param("halving_check", "int", 1, 0, 1, doc="rerun one case at half the step"),
+    Param("friction_free", "int", 1, 0, 1,
+          doc="also run the four cases on the friction-free SCARA (models/scara_friction_free.toml)"),
+    Param("friction_free_substeps", "int", 160, 1, 1000,
+          doc="RK4 steps per 40 ms sample on the friction-free plant (smooth: no sign(v))"),
 )
 DEFAULTS = {p.key: p.default for p in PARAMS}
 
@@ -54,10 +58,12 @@ def initial_state():
 
 @lru_cache(maxsize=None)
 def mu_hat(generated_dir=GENERATED):
-    """1.1 M(theta(0)) from the generated mass matrix (row-major 2 x 2)."""
-    (M,), status = NativeFunction("scara_mass_matrix", generated_dir)(initial_state()[0])
+    """1.1 M(theta(0)) from the generated mass matrix of the tree's plant (row-major 2 x 2)."""
+    plant = manifest(generated_dir)["units"]["fuzzy_repetitive"]["simulation"]["plant"]
+    name = plant.removesuffix("_forward_dynamics") + "_mass_matrix"
+    (M,), status = NativeFunction(name, generated_dir)(initial_state()[0])
     if status != "SYMREP_OK":
-        raise SymrepError(f"scara_mass_matrix: {status}")
+        raise SymrepError(f"{name}: {status}")
     return MU_HAT_SCALE * M.reshape(-1)
 
 
@@ -191,7 +197,8 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_pro
 
     p = _params(params)
     periods, substeps, variant = p["periods"], p["substeps"], p["gf_perturbed"]
-    steps = len(CASES) * (1 + p["sil"] + p["numpy_baseline"]) + p["halving_check"]
+    steps = (len(CASES) * (1 + p["sil"] + p["numpy_baseline"]) + p["halving_check"]
+             + p["friction_free"] * (len(CASES) + 1 + p["halving_check"]))
     results, cases, sil, numpy_seconds = {}, [], [], 0.0
     with progress("fuzzy repetitive cases", steps) as advance:
         start = time.perf_counter()
@@ -228,6 +235,8 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_pro
             halving = {"case": "perturbed/fixed", "substeps": [substeps, 2 * substeps],
                        "max_relative_envelope_change": float(np.max(np.abs(halved - coarse) / halved))}
             advance("step halving")
+        friction_free = (run_friction_free(periods, p["friction_free_substeps"], variant, p["halving_check"],
+                                           out_dir, advance) if p["friction_free"] else None)
     document = {
         "cases": cases,
         "settings": {"periods": periods, "substeps": substeps, "dt": SAMPLE_TIME, "gf_perturbed": variant,
@@ -239,11 +248,44 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_pro
         "sil_max_abs_difference": sil,
         "step_halving": halving,
         "expected_shape": expected_shape(cases),
+        "friction_free": friction_free,
     }
     if out_dir is not None:
         document["plots"] = [str(path) for path in write_plots(Path(out_dir), results, cases)]
     document["tables"] = _tables(document)
     return document
+
+
+def run_friction_free(periods, substeps, gf_perturbed, halving_check, out_dir, advance):
+    """The four cases on the friction-free SCARA: its loop emitted and built into
+    ``out_dir/friction-free-plant`` (a temporary folder without ``out_dir``), run like the main ones."""
+    import tempfile
+
+    from symrep.apps.fuzzy_repetitive.plant_variants import FRICTION_FREE, plant_tree
+
+    with tempfile.TemporaryDirectory() as scratch:
+        parent = Path(out_dir) if out_dir is not None else Path(scratch)
+        parent.mkdir(parents=True, exist_ok=True)
+        folder = plant_tree(FRICTION_FREE, parent / "friction-free-plant")
+        advance("friction-free plant emitted and built")
+        results, cases = {}, []
+        for gf, tuning in CASES:
+            results[(gf, tuning)] = run_native(gf, tuning, periods, substeps, folder, gf_perturbed)
+            cases.append(case_summary(gf, tuning, results[(gf, tuning)]))
+            advance(f"friction-free C {gf}/{tuning}")
+        halving = None
+        if halving_check:
+            fine = run_native("perturbed", "fixed", periods, 2 * substeps, folder, gf_perturbed)
+            coarse = envelope(results[("perturbed", "fixed")]["e_fine"], substeps)
+            halved = envelope(fine["e_fine"], 2 * substeps)
+            halving = {"case": "perturbed/fixed", "substeps": [substeps, 2 * substeps],
+                       "max_relative_envelope_change": float(np.max(np.abs(halved - coarse) / halved))}
+            advance("friction-free step halving")
+        decay = envelope(results[("exact", "fixed")]["e_fine"], substeps)
+    return {"model": FRICTION_FREE.relative_to(FRICTION_FREE.parents[4]).as_posix(), "substeps": substeps,
+            "cases": cases, "step_halving": halving, "expected_shape": expected_shape(cases),
+            # Theorem 2's linear analysis: the exact fixed-gain envelope shrinks by (1 - k_r) a period
+            "exact_fixed_envelope_ratio": [float(x) for x in np.median(decay[2:8] / decay[1:7], axis=0)]}
 
 
 def expected_shape(cases):
@@ -269,9 +311,17 @@ def _tables(document):
                      f"{paper[0]} / {paper[1]}",
                      f"{c['final_gain'][0]:.3f} / {c['final_gain'][1]:.3f}",
                      f"{c['paper']['final_gain'][0]} / {c['paper']['final_gain'][1]}"])
+    columns = ["case", "ours t1 / t2 (s)", "paper (s)", "ours k_r", "paper k_r"]
+    if document.get("friction_free"):
+        columns.insert(0, "plant")
+        rows = [["Pelican friction", *row] for row in rows]
+        for c in document["friction_free"]["cases"]:
+            ours, paper = c["convergence_time_s"], c["paper"]["convergence_time_s"]
+            rows.append(["friction-free", f"{c['gf']}/{c['tuning']}", f"{ours[0]:.2f} / {ours[1]:.2f}",
+                         f"{paper[0]} / {paper[1]}", f"{c['final_gain'][0]:.3f} / {c['final_gain'][1]:.3f}",
+                         f"{c['paper']['final_gain'][0]} / {c['paper']['final_gain'][1]}"])
     tables = [{"title": "Kim, Kim & Ahn: convergence (last |e| > 0.002 / 0.01 rad) and final k_r",
-               "columns": ["case", "ours t1 / t2 (s)", "paper (s)", "ours k_r", "paper k_r"],
-               "rows": rows}]
+               "columns": columns, "rows": rows}]
     extra = [["four cases, generated C (s)", f"{document['wall_time_s']['four_cases_generated_c']:.3f}"]]
     if "speedup_over_numpy" in document["wall_time_s"]:
         extra.append(["four cases, NumPy loop (s, scaled from "
@@ -286,6 +336,16 @@ def _tables(document):
                       f"{100 * document['step_halving']['max_relative_envelope_change']:.3f} %"])
     for key, value in document["expected_shape"].items():
         extra.append([key.replace("_", " "), str(value)])
+    free = document.get("friction_free")
+    if free:
+        ratio = free["exact_fixed_envelope_ratio"]
+        extra.append(["friction-free: exact/fixed envelope ratio per period (Theorem 2: 1 - k_r = 0.7)",
+                      f"{ratio[0]:.3f} / {ratio[1]:.3f}"])
+        if free["step_halving"]:
+            extra.append(["friction-free: envelope change on halving the step",
+                          f"{100 * free['step_halving']['max_relative_envelope_change']:.3f} %"])
+        for key, value in free["expected_shape"].items():
+            extra.append([f"friction-free: {key.replace('_', ' ')}", str(value)])
     tables.append({"title": "checks", "columns": ["what", "value"], "rows": extra})
     return tables
 
@@ -301,6 +361,10 @@ def demo_rows(progress=no_progress):
                      f"{t[0]:.1f}/{t[1]:.1f} s, {k[0]:.3f}/{k[1]:.3f} (paper "
                      f"{paper['convergence_time_s'][0]}/{paper['convergence_time_s'][1]} s, "
                      f"{paper['final_gain'][0]}/{paper['final_gain'][1]})"))
+    for c in (document["friction_free"] or {}).get("cases", []):
+        t, k = c["convergence_time_s"], c["final_gain"]
+        rows.append((f"fuzzy repetitive friction-free {c['gf']}/{c['tuning']}: convergence t1/t2, final k_r",
+                     f"{t[0]:.1f}/{t[1]:.1f} s, {k[0]:.3f}/{k[1]:.3f}"))
     sil = max(max(r["e"], r["ur"], r["gain"]) for r in document["sil_max_abs_difference"])
     rows.append(("fuzzy repetitive SIL: max |generated C - Python controller|", f"{sil:.3g}"))
     rows.append(("fuzzy repetitive four cases in generated C",
