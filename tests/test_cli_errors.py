@@ -94,7 +94,7 @@ def test_ctrl_c_mid_derivation_exits_130_in_one_line():
     # too close to the sleep): the signal lands inside a derivation, not at exit.
     process = subprocess.Popen([sys.executable, "-m", "symrep.cli.main", "check"],
                                env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(8)   # past start-up and imports (a signal during imports can end in -2 under load)
+    time.sleep(8)   # past start-up and imports, inside the obligations
     assert process.poll() is None, "finished before it could be interrupted"
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=60)

@@ -8,6 +8,7 @@ never a traceback.
 
 import argparse
 import importlib
+import os
 import sys
 import warnings
 
@@ -106,5 +107,22 @@ def main(argv=None):
         return _fail([f"model file is not readable TOML: {exc}"], EXIT_USAGE)
 
 
+def entry():
+    """The ``symrep`` console script: :func:`main`, then exit with its code.
+
+    After Ctrl-C the process leaves through ``os._exit(130)`` once the streams are flushed (every
+    cleanup has already run while the interrupt unwound): CPython 3.11 remembers a
+    KeyboardInterrupt that passed through a nested ``eval``/``exec`` of a string (SymPy and mpmath
+    run some) even when it was caught later, and would end the process by SIGINT (exit -2) at
+    shutdown instead of with the documented 130.
+    """
+    code = main()
+    if code == EXIT_INTERRUPTED:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()
