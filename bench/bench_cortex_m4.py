@@ -44,7 +44,7 @@ HERE = Path(__file__).resolve().parent
 OUT = HERE.parent / "out" / "bench" / "cortex_m4"
 PLUGIN_SOURCE = HERE / "harness" / "cortex_m4_count_plugin.c"
 # emitted in single precision: these models (by their kind) and application units
-SINGLE_MODELS, SINGLE_UNITS = ("scara", "motion_simulator"), ("hinf_pid",)
+SINGLE_MODELS, SINGLE_UNITS = ("scara", "motion_simulator", "pendulum"), ("hinf_pid", "fuzzy_repetitive")
 FUNCTIONS = ("scara_dynamics", "scara_forward_dynamics", "fuzzy_repetitive_step", "hinf_pid_step",
              "hinf_pid_torque", "motion_simulator_inverse_kinematics",
              "motion_simulator_forward_kinematics", "motion_simulator_forward_dynamics",
@@ -175,6 +175,16 @@ def emit_single(out):
     return out
 
 
+def closed_loop_effects(single_dir):
+    """The closed-loop effect of the float controllers on the reproductions (host, double plant)."""
+    from symrep.apps.fuzzy_repetitive import single_precision as fuzzy_repetitive
+    from symrep.apps.nonlinear_repetitive import single_precision as nonlinear_repetitive
+    result = {f"fuzzy_repetitive_{case}": fuzzy_repetitive.closed_loop_effect(single_dir, case)
+              for case in fuzzy_repetitive.CASES}
+    result[nonlinear_repetitive.MODEL] = nonlinear_repetitive.closed_loop_effect(single_dir)
+    return result
+
+
 def summarise(spans, closed_loop_samples=None):
     insns, core, fetched = spans[:, 0], spans[:, 1], spans[:, 2]
     fetch = fetched / FLASH_BYTES_PER_LINE * FLASH_CYCLES_PER_LINE
@@ -192,7 +202,8 @@ def main():
                         f"({', '.join(SINGLE_MODELS + SINGLE_UNITS)}); default: emit one into out/")
     parser.add_argument("--steps", type=int, default=5, help="calls per function (inputs differ)")
     parser.add_argument("--write-precision", action="store_true",
-                        help="also measure single-vs-double errors and store them in "
+                        help="also measure single-vs-double errors (functions on the target, "
+                        "closed loops on the host) and store them in "
                         f"{precision.RECORDED.relative_to(HERE.parent)}")
     args = parser.parse_args()
     target.require_tools()
@@ -229,8 +240,9 @@ def main():
                 "seconds": time.perf_counter() - started}
     if args.write_precision:
         measured = precision_error.measure(GENERATED, single_dir, OUT / "precision")
-        precision.write(measured, 200)
-        document["precision"] = measured
+        closed_loop = closed_loop_effects(single_dir)
+        precision.write(measured, 200, closed_loop)
+        document["precision"], document["closed_loop"] = measured, closed_loop
     (OUT.parent / "cortex_m4.json").write_text(json.dumps(document, indent=2, sort_keys=True) + "\n")
     print("| function | precision | instructions mean (min-max) | core cycles | fetch cycles | "
           "worst cycles | worst % of 1 kHz @ 168 MHz | fits (< 50 %) | cycles single/double | "
@@ -249,6 +261,8 @@ def main():
     if args.write_precision:
         for name, entry in document["precision"].items():
             print(f"{name}: {entry}")
+        for name, entry in document["closed_loop"].items():
+            print(f"closed loop {name}: {entry}")
 
 
 if __name__ == "__main__":

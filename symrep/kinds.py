@@ -88,7 +88,7 @@ def _kind(name, loader, **options):
 
 KINDS = {kind.name: kind for kind in (
     _kind("serial_chain", _serial_chain, precisions=("double", "single"), selectable=True),
-    _kind("nonlinear_class", _nonlinear_class),
+    _kind("nonlinear_class", _nonlinear_class, precisions=("double", "single")),
     _kind("motion_simulator", _motion_simulator, precisions=("double", "single"), selectable=True),
     _kind("platform_mechanism", _platform_mechanism),
 )}

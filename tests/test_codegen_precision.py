@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from symrep.apps.fuzzy_repetitive.units import build_unit as fuzzy_repetitive_unit
 from symrep.apps.hinf_pid.units import build_unit as hinf_pid_unit
 from symrep.codegen import precision
 from symrep.codegen.emit import render_tree
@@ -25,9 +26,10 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-Wdouble-prom
 
 @pytest.fixture(scope="module")
 def single_tree(tmp_path_factory):
-    """scara and hinf_pid emitted in single precision."""
+    """scara, pendulum, hinf_pid and fuzzy_repetitive emitted in single precision."""
     out = tmp_path_factory.mktemp("single")
-    write_tree(render_tree(emission_units("scara", "single") + [hinf_pid_unit("single")]), out)
+    write_tree(render_tree(emission_units("scara", "single") + emission_units("pendulum", "single")
+                           + [hinf_pid_unit("single"), fuzzy_repetitive_unit("scara", "single")]), out)
     return out
 
 
@@ -50,8 +52,19 @@ def test_single_code_is_float_throughout(single_tree):
     assert literals and all(lit.endswith("F") for lit in literals), literals[:5]
     assert "int scara_dynamics(const float *q, const float *v, float *M, float *C, float *g);" \
         in (single_tree / "c" / "scara.h").read_text()
-    controller = (single_tree / "c" / "hinf_pid_controller.c").read_text()
-    assert not re.search(r"\bdouble\b", controller) and "symrep_all_finite_float(" in controller
+    for name in ("hinf_pid_controller", "pendulum_controller"):
+        controller = (single_tree / "c" / f"{name}.c").read_text()
+        assert not re.search(r"\bdouble\b", controller) and "symrep_all_finite_float(" in controller, name
+    assert "int pendulum_controller_step(pendulum_controller_state *state, const float *x, const float *xd, " \
+        "float *u, float *z);" in (single_tree / "c" / "pendulum_controller.h").read_text()
+    # fuzzy repetitive: float except the accumulators (period rings, G_f history: ACCUMULATOR)
+    header = (single_tree / "c" / "fuzzy_repetitive_controller.h").read_text()
+    assert "int fuzzy_repetitive_step(fuzzy_repetitive_state *s, float e, float *ur);" in header
+    doubles = re.findall(r"^\s+double (\w+)\[", re.sub(r"/\*.*?\*/", "", header, flags=re.S), re.M)
+    assert doubles == ["ur_ring", "f_ring", "f_past"], doubles
+    source = (single_tree / "c" / "fuzzy_repetitive_controller.c").read_text()
+    assert "powf(" in source and "{ 1.0F, 0.71788168F }, 2," in source   # G_f (27) den, float literals
+    assert not (single_tree / "c" / "fuzzy_repetitive_simulation.c").exists()   # the host's loop: double only
 
 
 @pytest.mark.parametrize("compiler", ["gcc", "clang"])
@@ -66,16 +79,19 @@ def test_manifest_records_each_function_precision(single_tree):
     import json
     document = json.loads((single_tree / "manifest.json").read_text())
     assert {f["precision"] for f in document["functions"]} == {"single"}
-    assert document["units"]["hinf_pid"]["controller"]["precision"] == "single"
+    for unit in ("hinf_pid", "pendulum", "fuzzy_repetitive"):
+        assert document["units"][unit]["controller"]["precision"] == "single", unit
+    assert "simulation" not in document["units"]["fuzzy_repetitive"]
     committed = json.loads((GENERATED / "manifest.json").read_text())
     assert {f["precision"] for f in committed["functions"]} == {"double"}
 
 
-def test_single_is_refused_for_double_only_units():
-    with pytest.raises(SymrepError, match="model kind nonlinear_class is emitted in double only"):
-        emission_units("pendulum", "single")
-    result = _symrep("emit", "--unit", "fuzzy_repetitive", "--precision", "single", "--out", "/tmp/unused-symrep")
-    assert result.returncode == 2 and "unit fuzzy_repetitive is emitted in double only" in result.stderr
+def test_single_is_refused_for_double_only_units(tmp_path):
+    with pytest.raises(SymrepError, match="model kind platform_mechanism is emitted in double only"):
+        emission_units("stewart_6ups", "single")
+    result = _symrep("emit", "stewart_6ups", "--precision", "single", "--out", str(tmp_path / "out"))
+    assert result.returncode == 2 and "model kind platform_mechanism is emitted in double only" in result.stderr
+    assert not (tmp_path / "out").exists()
 
 
 def test_functions_selection_keeps_only_the_named_functions(tmp_path):
@@ -112,7 +128,8 @@ def test_single_precision_error_is_measured_and_recorded(single_tree, tmp_path):
     build_library(GENERATED)
     build_library(single_tree)
     measured = precision_error.measure(GENERATED, single_tree, tmp_path)
-    assert set(measured) >= {"scara_dynamics", "hinf_pid_torque", "hinf_pid_step", "hinf_pid_step_long"}
+    assert set(measured) >= {"scara_dynamics", "hinf_pid_torque", "hinf_pid_step", "hinf_pid_step_long",
+                             "fuzzy_repetitive_step", "pendulum_controller_step", "pendulum_plant_forward"}
     unit_roundoff = float(np.finfo(np.float32).eps) / 2
     for name, entry in measured.items():
         assert entry["status_mismatches"] == 0, name

@@ -20,6 +20,16 @@ PRECISIONS = ("double", "single")
 C_TYPE = {"double": "double", "single": "float"}
 FINITE_CHECK = {"double": "symrep_all_finite", "single": "symrep_all_finite_float"}
 SUFFIX = {"double": "", "single": "f"}
+
+
+def precision_context(precision):
+    """The template variables every hand-written C template takes for its scalar type:
+    ``real`` (double or float), ``mf`` (suffix of literals and math functions: ``0.5{{ mf }}``,
+    ``fabs{{ mf }}``), ``finite`` (the all-finite check) and ``precision`` itself."""
+    if precision not in PRECISIONS:
+        raise ValueError(f"precision must be one of {PRECISIONS}, got {precision!r}")
+    return {"real": C_TYPE[precision], "mf": SUFFIX[precision], "finite": FINITE_CHECK[precision],
+            "precision": precision}
 _RESERVED = re.compile(r"^(t\d+|out|status|i|symrep_.*)$")
 
 

@@ -6,7 +6,7 @@ import casadi
 import sympy
 
 from symrep import __version__
-from symrep.codegen.precision import recorded
+from symrep.codegen.precision import recorded, recorded_closed_loop
 from symrep.codegen.status import STATUSES
 
 
@@ -50,7 +50,8 @@ def manifest_text(units_lowered, files=(), renamed_from=None):
                    for unit, _ in units_lowered},
         "functions": [function_entry(unit, f) for unit, lowered in units_lowered for f in lowered],
         "single_precision_error": {"method": "symrep.codegen.precision (bench/bench_cortex_m4.py "
-                                   "--write-precision)", "functions": recorded()},
+                                   "--write-precision)", "functions": recorded(),
+                                   "closed_loop": recorded_closed_loop()},
         "units": {unit.name: {"model": unit.model, "header": f"c/{unit.name}.h",
                               "source": f"c/{unit.name}.c", **unit.extra_manifest}
                   for unit, _ in units_lowered},

@@ -13,6 +13,7 @@ _SCALARS = {"double": ctypes.c_double, "float": ctypes.c_float, "int": ctypes.c_
             "long": ctypes.c_long,
             "double *": ctypes.POINTER(ctypes.c_double)}
 DOUBLE_P = ctypes.POINTER(ctypes.c_double)
+_REALS = {"double": ctypes.c_double, "single": ctypes.c_float}
 
 
 def ctypes_structures(described):
@@ -69,6 +70,12 @@ class NativeController:
                 raise SymrepError(f"{struct_name}: ctypes mirror has {ctypes.sizeof(self.types[struct_name])} "
                                   f"bytes, the generated library {size()} ({generated_dir})")
         self.state = self.types[self.entry["state_struct"]]()
+
+    @property
+    def real(self):
+        """ctypes scalar of the controller's precision (``c_double``, or ``c_float`` for a unit
+        emitted with ``--precision single``)."""
+        return _REALS[self.entry.get("precision", "double")]
 
     def function(self, name, argtypes, restype=ctypes.c_int):
         """The library function ``name`` with its prototype declared."""

@@ -11,7 +11,7 @@ import numpy as np
 
 from symrep.errors import SymrepError
 from symrep.runtime.native import GENERATED
-from symrep.runtime.native_controller import DOUBLE_P, NativeController
+from symrep.runtime.native_controller import NativeController
 
 
 class NativeNonlinearRepetitive(NativeController):
@@ -32,7 +32,9 @@ class NativeNonlinearRepetitive(NativeController):
         void = ctypes.c_void_p
         self._init = self.function(f"{prefix}_init", [void])
         self._reset = self.function(f"{prefix}_reset", [void])
-        self._step = self.function(f"{prefix}_step", [void, DOUBLE_P, DOUBLE_P, DOUBLE_P, DOUBLE_P])
+        real_p = ctypes.POINTER(self.real)   # float in a tree emitted with --precision single
+        self._step = self.function(f"{prefix}_step", [void, real_p, real_p, real_p, real_p])
+        self._array = np.float32 if self.real is ctypes.c_float else np.float64
         self._state = self.state
         self._check(self._init(ctypes.byref(self._state)), "init")
 
@@ -45,11 +47,12 @@ class NativeNonlinearRepetitive(NativeController):
 
     def raw_step(self, x, xd):
         """Call ``step`` once; returns ``(status name, u, z)`` without raising."""
-        x = np.ascontiguousarray(x, dtype=float)
-        xd = np.ascontiguousarray(xd, dtype=float)
-        u, z = ctypes.c_double(np.nan), ctypes.c_double(np.nan)
-        status = self._step(ctypes.byref(self._state), x.ctypes.data_as(DOUBLE_P),
-                            xd.ctypes.data_as(DOUBLE_P), ctypes.byref(u), ctypes.byref(z))
+        x = np.ascontiguousarray(x, dtype=self._array)
+        xd = np.ascontiguousarray(xd, dtype=self._array)
+        u, z = self.real(np.nan), self.real(np.nan)
+        real_p = ctypes.POINTER(self.real)
+        status = self._step(ctypes.byref(self._state), x.ctypes.data_as(real_p),
+                            xd.ctypes.data_as(real_p), ctypes.byref(u), ctypes.byref(z))
         return self.status(status), u.value, z.value
 
     def step(self, x, xd):

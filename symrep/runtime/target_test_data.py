@@ -182,11 +182,12 @@ def controller_cases(steps, rng, generated_dir):
         if not controller:
             continue
         header, prefix = controller["header"][2:], controller["functions"][0].rsplit("_init", 1)[0]
+        single = int(controller.get("precision") == "single")
         if unit_name == "hinf_pid":
             e = np.column_stack([_draw(rng, _RANGES["hinf_pid"]["e"], (steps, 2)),
                                  _draw(rng, _RANGES["hinf_pid"]["ed"], (steps, 2))])
             cases.append(Case(f"{prefix}_step", "hinf_pid", e, 2, header, prefix=prefix,
-                              params=HINF_PID_RUN, single=int(controller.get("precision") == "single"),
+                              params=HINF_PID_RUN, single=single,
                               uses_libm=file_uses_libm(generated_dir, controller["header"])))
         elif "config_struct" in controller:
             # e along a decaying oscillation, so that the fuzzy tuner sees every rule region; at
@@ -195,7 +196,7 @@ def controller_cases(steps, rng, generated_dir):
             e = 0.05 * np.exp(-k / 400.0) * np.sin(2 * np.pi * k / 37.0) + 1e-3 * rng.standard_normal(k.size)
             config = next(c for c in controller["configs"] if c.endswith("perturbed_fuzzy"))
             cases.append(Case(f"{prefix}_step", "repetitive", e.reshape(-1, 1), 2, header,
-                              prefix=prefix, params={"config": config},
+                              prefix=prefix, params={"config": config}, single=single,
                               uses_libm=file_uses_libm(generated_dir, controller["header"])))
             simulation = unit.get("simulation")
             if simulation:
@@ -210,7 +211,7 @@ def controller_cases(steps, rng, generated_dir):
             lo, hi = _RANGES[unit["model"]]["x"]
             x = np.column_stack([_draw(rng, (lo, hi), (steps, 2)), _draw(rng, (lo, hi), (steps, 2))])
             cases.append(Case(f"{prefix}_step", "nonlinear_repetitive", x, 2, header, prefix=prefix,
-                              uses_libm=file_uses_libm(generated_dir, controller["header"])))
+                              single=single, uses_libm=file_uses_libm(generated_dir, controller["header"])))
     return cases
 
 

@@ -28,6 +28,7 @@ APPLICATION = Application(
     emitted_models=("scara",),
     obligations=lazy("symrep.apps.fuzzy_repetitive.obligations", "obligations"),
     units=lazy("symrep.apps.fuzzy_repetitive.units", "build_unit", "scara"),
+    unit_precisions=("double", "single"),
     simulate=lazy("symrep.apps.fuzzy_repetitive.reproduction", "simulate"),
     demo=(DemoStep("fuzzy repetitive: fuzzy-tuned repetitive control of the SCARA, four cases",
                    lazy("symrep.apps.fuzzy_repetitive.reproduction", "demo_rows")),),

@@ -24,20 +24,22 @@ __all__ = ["CONTROLLER", "NativeFuzzyRepetitive", "builtin_config", "check", "li
 def _loaded(generated_dir=GENERATED):
     """One checked view of the unit per tree (types, library with the prototypes declared)."""
     view = NativeController(UNIT, generated_dir)
-    void, double = ctypes.c_void_p, ctypes.c_double
+    void, real = ctypes.c_void_p, view.real   # float in a tree emitted with --precision single
     view.function(f"{UNIT}_init", [void, void])
     view.function(f"{UNIT}_reset", [void])
-    view.function(f"{UNIT}_step", [void, double, DOUBLE_P])
-    view.function(f"{UNIT}_gain", [void, DOUBLE_P])
-    view.function(f"{UNIT}_simulation_run", [void, void, void, DOUBLE_P, DOUBLE_P, DOUBLE_P])
+    view.function(f"{UNIT}_step", [void, real, ctypes.POINTER(real)])
+    view.function(f"{UNIT}_gain", [void, ctypes.POINTER(real)])
+    if real is ctypes.c_double:   # single precision emits no simulation loop
+        view.function(f"{UNIT}_simulation_run", [void, void, void, DOUBLE_P, DOUBLE_P, DOUBLE_P])
     return view
 
 
 def structures(generated_dir=GENERATED):
-    """``(Config, State, Context, SimConfig)`` ctypes structures of the tree (sizes checked)."""
+    """``(Config, State, Context, SimConfig)`` ctypes structures of the tree (sizes checked);
+    Context and SimConfig are None in a single-precision tree (no simulation loop)."""
     types = _loaded(generated_dir).types
-    return (types[f"{UNIT}_config"], types[f"{UNIT}_state"], types[f"{UNIT}_simulation_rc_context"],
-            types[f"{UNIT}_simulation_config"])
+    return (types[f"{UNIT}_config"], types[f"{UNIT}_state"], types.get(f"{UNIT}_simulation_rc_context"),
+            types.get(f"{UNIT}_simulation_config"))
 
 
 def library(generated_dir=GENERATED):
@@ -52,12 +54,13 @@ def builtin_config(name, generated_dir=GENERATED):
 
 
 class NativeFuzzyRepetitive(NativeController):
-    """One axis of the generated controller, stepped from Python (for tests and benchmarks)."""
+    """One axis of the generated controller, stepped from Python (for tests, benchmarks and the
+    single-precision closed loop); in a float tree e is rounded to float on the way in."""
 
     def __init__(self, config, generated_dir=GENERATED):
         super().__init__(UNIT, generated_dir)
         self._lib = library(generated_dir)
-        self._out = ctypes.c_double(np.nan)
+        self._out = self.real(np.nan)
         check(self._lib.fuzzy_repetitive_init(ctypes.byref(self.state), ctypes.byref(config)), "init")
 
     def step(self, e):
@@ -72,7 +75,7 @@ class NativeFuzzyRepetitive(NativeController):
     @property
     def gain(self):
         """k_r in use."""
-        gain = ctypes.c_double(np.nan)
+        gain = self.real(np.nan)
         check(self._lib.fuzzy_repetitive_gain(ctypes.byref(self.state), ctypes.byref(gain)), "gain")
         return gain.value
 

@@ -113,8 +113,15 @@ def python_controllers(gf, tuning, gf_perturbed="printed"):
 def run_python_controller(gf, tuning, periods, substeps, generated_dir=GENERATED,
                           gf_perturbed="printed"):
     """The same generated loop driven by the pure-Python controller (software-in-the-loop check)."""
+    return run_with_controllers(python_controllers(gf, tuning, gf_perturbed), periods, substeps,
+                                generated_dir, f"the Python controller ({gf}, {tuning})")
+
+
+def run_with_controllers(controllers, periods, substeps, generated_dir=GENERATED, what="a callback"):
+    """The generated loop of ``generated_dir`` driven through its callback by ``controllers`` (one
+    per axis, each with ``step(e) -> u_r`` and ``kr``): the Python controller, or the generated one
+    of another tree (a float build, :mod:`symrep.apps.fuzzy_repetitive.single_precision`)."""
     lib = library(generated_dir)
-    controllers = python_controllers(gf, tuning, gf_perturbed)
     samples = periods * PERIOD
     e, ur, e_fine = _outputs(samples, substeps)
     gains, counts, failure = np.full(2 * samples, np.nan), [0, 0], []
@@ -137,7 +144,7 @@ def run_python_controller(gf, tuning, periods, substeps, generated_dir=GENERATED
     seconds = time.perf_counter() - start
     if failure:
         raise failure[0]
-    check(status, f"sim_run with the Python controller ({gf}, {tuning})")
+    check(status, f"sim_run with {what}")
     return _result(e, ur, gains, e_fine, seconds, substeps)
 
 

@@ -15,7 +15,7 @@ import sympy as sp
 
 from symrep import __version__
 from symrep.codegen.c_struct import CStruct, Dim, Field
-from symrep.codegen.function_spec import C_TYPE, FINITE_CHECK, SUFFIX, FunctionSpec, Port
+from symrep.codegen.function_spec import C_TYPE, FunctionSpec, Port, precision_context
 from symrep.codegen.status import BY_NAME
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
@@ -94,8 +94,7 @@ def controller_files(n=JOINTS, precision="double"):
         "prefix": prefix, "macro": prefix.upper(), "joints": n, "law_header": f"{NAME}.h",
         "header": f"{prefix}_controller.h", "guard": f"SYMREP_{prefix.upper()}_CONTROLLER_H",
         "torque": f"{NAME}_torque", "origin": ORIGIN, "version": __version__, "op_count": None,
-        "status": {name: name for name in BY_NAME},
-        "real": C_TYPE[precision], "mf": SUFFIX[precision], "finite": FINITE_CHECK[precision],
+        "status": {name: name for name in BY_NAME}, **precision_context(precision),
     }
     return {
         f"c/{prefix}_controller.h": render("c/hinf_pid.h.jinja", filename=f"{prefix}_controller.h",

@@ -12,7 +12,7 @@ import sympy as sp
 
 from symrep.codegen.casadi_backend import casadi_function, serialized
 from symrep.codegen.backend import banner_context
-from symrep.codegen.function_spec import C_TYPE, FINITE_CHECK, SUFFIX, DomainCondition, FunctionSpec, Port
+from symrep.codegen.function_spec import SUFFIX, DomainCondition, FunctionSpec, Port, precision_context
 from symrep.codegen.selection import select
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
@@ -258,8 +258,7 @@ def _solve_files(model, p, origin, precision, solvers):
              "step_tol": repr(step_tol) + suffix, "residual_tol": repr(residual_tol) + suffix,
              "branches": ", ".join(f"leg {i} {leg.branch:+d}" for i, leg in enumerate(model.legs, 1)),
              "branch_values": ", ".join(f"{float(leg.branch):.1f}{suffix}" for leg in model.legs),
-             "real": C_TYPE[precision], "mf": suffix, "solvers": solvers,
-             "finite": FINITE_CHECK[precision]}
+             "solvers": solvers, **precision_context(precision)}
     files = {}
     files[f"c/{p}_solve.h"] = render("c/motion_simulator_solve.h.jinja", **solve,
                                      **banner_context(f"{p}_solve.h", origin))

@@ -3,15 +3,19 @@ the reference, the controller (7)'s terms as stateless functions, and the statef
 (7) with its one-period learning memory rendered from ``templates/c/nonlinear_repetitive.*.jinja``.
 
 C symbols are prefixed with the model name, e.g. ``pendulum_plant_g`` and
-``pendulum_controller_step``.
+``pendulum_controller_step``. In single precision every function and the controller (its learning
+memory too: the measured closed-loop effect, docs/cortex_m4.md, does not call for a double memory)
+are float.
 """
+
+from dataclasses import replace
 
 import sympy as sp
 
 from symrep import __version__
 from symrep.codegen.c_backend import lower
 from symrep.codegen.c_struct import CStruct, Dim, Field
-from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
+from symrep.codegen.function_spec import C_TYPE, DomainCondition, FunctionSpec, Port, precision_context
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
@@ -75,27 +79,29 @@ def control_terms_function(model):
          Port("u_robust", sp.Matrix([law.u_robust]), "model input unit", "u_i, robust branch")))
 
 
-def state_struct(model):
+def state_struct(model, precision="double"):
     """The caller-owned state of the controller (7), declared once (header, manifest, ctypes)."""
     prefix = f"{model.name}_controller"
     buffer = Dim(f"{prefix.upper()}_BUFFER", model.buffer_length)
     return CStruct(f"{prefix}_state", (
-        Field("memory", "double", (buffer,), "learning memory u_i(t - T), one period, model input unit"),
+        Field("memory", C_TYPE[precision], (buffer,), "learning memory u_i(t - T), one period, model input unit"),
         Field("head", "int", (), "slot of the current sample, 0 <= head < BUFFER"),
     ))
 
 
 def controller_files(model, terms_spec, origin):
-    """``{"c/<model>_controller.h": ..., "c/<model>_controller.c": ...}`` from the templates."""
+    """``{"c/<model>_controller.h": ..., "c/<model>_controller.c": ...}`` from the templates, in
+    the precision of ``terms_spec``."""
     lowered = lower(terms_spec)
     prefix = f"{model.name}_controller"
     context = {
         "prefix": prefix, "guard": f"SYMREP_{prefix.upper()}_H", "header": f"{prefix}.h",
         "macro": prefix.upper(), "n": model.n, "buffer_length": model.buffer_length,
-        "period": model.period, "rate_hz": model.rate_hz, "state": state_struct(model),
+        "period": model.period, "rate_hz": model.rate_hz, "state": state_struct(model, terms_spec.precision),
         "eps": float(control_law(model).eps), "terms": lowered,
         "constants": sorted(model.constants.items()), "kbar": list(model.kbar), "model": model,
         "origin": origin, "version": __version__, "op_count": lowered.op_count,
+        **precision_context(terms_spec.precision),
     }
     return {
         f"c/{prefix}.h": render("c/nonlinear_repetitive.h.jinja", filename=f"{prefix}.h", **context),
@@ -115,16 +121,17 @@ def controller_calls(prefix, n):
     ]
 
 
-def build_unit(model_ref):
-    """The :class:`EmitUnit` of a ``nonlinear_class`` model."""
+def build_unit(model_ref, precision="double"):
+    """The :class:`EmitUnit` of a ``nonlinear_class`` model, in ``precision`` ("double" or "single")."""
     model = load_model(model_ref)
     origin = origin_of(model)
-    terms = control_terms_function(model)
+    terms = replace(control_terms_function(model), precision=precision)
     prefix = f"{model.name}_controller"
-    state = state_struct(model)
+    state = state_struct(model, precision)
     return EmitUnit(
         name=model.name, model=model.name, origin=origin, description=model.description,
-        functions=plant_functions(model) + [reference_function(model), terms],
+        functions=[replace(f, precision=precision) for f in plant_functions(model) + [reference_function(model)]]
+        + [terms],
         parameters={**model.constants, **{f"kbar[{i}]": k for i, k in enumerate(model.kbar)},
                     "period": model.period, "rate_hz": model.rate_hz},
         extra_files=controller_files(model, terms, origin),
@@ -134,6 +141,6 @@ def build_unit(model_ref):
             "buffer_length": model.buffer_length, "order": model.n,
             "state_layout": state.layout(), "structs": [state.manifest()],
             "sizes": {state.name: f"{state.name}_size"},
-            "calls": controller_calls(prefix, model.n),
+            "calls": controller_calls(prefix, model.n), "precision": precision,
         }},
     )
