@@ -40,7 +40,8 @@ def register(subparsers):
                         "(its files are kept; a name clash is still refused)")
     parser.add_argument("--precision", choices=("double", "single"), default="double",
                         help="scalar type of the emitted C: single = float ports, literals and "
-                        "sinf/cosf (serial_chain and motion_simulator models, --unit hinf_pid); default double")
+                        "sinf/cosf (serial_chain, motion_simulator and nonlinear_class models, --unit hinf_pid, "
+                        "--unit fuzzy_repetitive); default double")
     parser.add_argument("--functions", metavar="F1,F2",
                         help="with one MODEL: emit only these functions and what they call, "
                         "e.g. inverse_kinematics,forward_dynamics")
