@@ -278,7 +278,7 @@ static double fuzzy_exponent(const fuzzy_repetitive_config *c, double E, double 
         return 0.0;
     }
     for (i = 0; i < c->universe_points; ++i) {
-        double x = i < c->universe_points - 1 ? c->universe_lo + i * step : c->universe_hi;
+        double x = i < c->universe_points - 1 ? c->universe_lo + (double)i * step : c->universe_hi;
         double mu = 0.0;
         int a;
         for (a = 0; a < n_active; ++a) {
@@ -302,7 +302,8 @@ static double fuzzy_exponent(const fuzzy_repetitive_config *c, double E, double 
 int fuzzy_repetitive_step(fuzzy_repetitive_state *s, double e, double *ur)
 {
     const fuzzy_repetitive_config *c;
-    double f, u, magnitude, e_max, kr;
+    double f, u;
+    double magnitude, e_max, kr;
     int i, L, at, period_done;
     if (s == 0 || ur == 0 || !indices_valid(s)) {
         return SYMREP_ERR_ARGUMENT;
