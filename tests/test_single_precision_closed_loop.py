@@ -5,9 +5,10 @@ by the float one (``--precision single``), compared sample by sample.
 Bounds, relative to the largest tracking error the double loop leaves in its last period:
 
 * fuzzy repetitive, fixed k_r: 1e-3. With double accumulators (the period rings and the G_f history,
-  ACCUMULATOR) the float controller rounds e, the coefficients and k_r f at float's unit roundoff
-  u = 6e-8; the repetitive controller's u_r cancels a repeated disturbance ~1000 times the error it
-  leaves, so u_r's rounding reaches e amplified by about that much (measured 1.2e-4).
+  ACCUMULATOR) the float controller rounds e, its coefficients, k_r and its output at float's unit
+  roundoff u = 6e-8. The learned u_r cancels the repeated part of the error, so its relative
+  rounding shows up against the much smaller error left over: the bound allows 1.7e4 u (measured
+  1.2e-4 = 2000 u; with float rings it was 4.9e-3, docs/cortex_m4.md).
 * fuzzy repetitive, fuzzy k_r: 5e-2. Once per period the tuner turns max|e| into a gain factor
   through a float centroid over 1001 points and powf: k_r itself differs (measured 6e-5 relative),
   and each period's gain steers the next; the figure (measured 1.4e-2) stays far below the
