@@ -40,9 +40,9 @@ LIMITS = {"max_period": 512, "max_nq": 4, "max_gf": 8, "max_points": 1001}
 AXES = 2
 # The period rings u_r, f and the G_f filter's f history are double in every precision: they
 # accumulate u_r(k + N) = u_r(k) + k_r f over every period (7). Measured on the 25-period closed
-# loop (fixed k_r, G_f (27)): float rings change max|e| by 1.7e-5 / 1.1e-4 rad (axis 1 / 2),
-# double rings by 2.4e-7 / 6.9e-6 rad (docs/cortex_m4.md); the cost is 4 KiB of RAM per axis and a
-# few soft-double operations per sample.
+# loop (fixed k_r, G_f (27)), max_k |e_float(k) - e_double(k)| with the rest of the controller in
+# float: 1.7e-5 / 1.1e-4 rad (axis 1 / 2) with float rings, 2.4e-7 / 6.9e-6 rad with double rings
+# (docs/cortex_m4.md); the cost is 4 KiB of RAM per axis and a few soft-double operations per sample.
 ACCUMULATOR = "double"
 
 
