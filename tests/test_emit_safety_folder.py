@@ -118,8 +118,8 @@ else:
         time.sleep(float(mode))
         return original(*args)
     emit._render = slow_render
-from symrep.cli.main import main
-sys.exit(main(sys.argv[2:]))
+from symrep.cli.main import entry
+entry(sys.argv[2:])
 """
 
 

@@ -107,8 +107,8 @@ def main(argv=None):
         return _fail([f"model file is not readable TOML: {exc}"], EXIT_USAGE)
 
 
-def entry():
-    """The ``symrep`` console script: :func:`main`, then exit with its code.
+def entry(argv=None):
+    """The ``symrep`` console script: :func:`main` on ``argv``, then exit with its code.
 
     After Ctrl-C the process leaves through ``os._exit(130)`` once the streams are flushed (every
     cleanup has already run while the interrupt unwound): CPython 3.11 remembers a
@@ -116,7 +116,7 @@ def entry():
     run some) even when it was caught later, and would end the process by SIGINT (exit -2) at
     shutdown instead of with the documented 130.
     """
-    code = main()
+    code = main(argv)
     if code == EXIT_INTERRUPTED:
         sys.stdout.flush()
         sys.stderr.flush()
