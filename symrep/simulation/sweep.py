@@ -12,6 +12,7 @@ Schedulers: ``None`` -> a :class:`distributed.LocalCluster` with at most ``worke
 closed); ``"serial"`` -> no Dask, in this process (for debugging and as the reference).
 """
 
+import logging
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -63,8 +64,12 @@ def _client(scheduler, workers):
     from distributed import Client, LocalCluster
 
     if scheduler is None:
+        # The scheduler's HTTP server (health/metrics) starts even without a dashboard, on 8787
+        # by default, and warns "Port 8787 is already in use" when another cluster holds it: ask
+        # for a free port on the loopback instead (port 0 is never "changed", so no warning).
         cluster = LocalCluster(n_workers=max(1, min(workers, MAX_LOCAL_WORKERS)), threads_per_worker=1,
-                               processes=True, dashboard_address=None, silence_logs=40)
+                               processes=True, dashboard_address=None, silence_logs=logging.ERROR,
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
         return Client(cluster), cluster
     try:
         return Client(scheduler, timeout=CONNECT_TIMEOUT), None
