@@ -113,15 +113,21 @@ def committed_units(applications):
     return entries
 
 
-def build_committed_units(applications, progress=None):
-    """The :class:`~symrep.codegen.unit.EmitUnit` objects of ``symrep emit --all``."""
+def build_units(entries, progress=None):
+    """The :class:`~symrep.codegen.unit.EmitUnit` objects of ``[(label, build)]`` entries (a build
+    returns one unit or several); ``progress(label)`` once per entry, not per unit."""
     units = []
-    for label, build in committed_units(applications):
+    for label, build in entries:
         built = build()
         units.extend(built if isinstance(built, (list, tuple)) else [built])
         if progress is not None:
             progress(label)
     return units
+
+
+def build_committed_units(applications, progress=None):
+    """The :class:`~symrep.codegen.unit.EmitUnit` objects of ``symrep emit --all``."""
+    return build_units(committed_units(applications), progress)
 
 
 def find(applications, name):

@@ -49,3 +49,8 @@ class ModelError(SymrepError, ValueError):
 
 class DomainError(SymrepError, ValueError):
     """An input lies outside the domain where a derived function is valid (e.g. unreachable pose)."""
+
+
+class NotProvedError(SymrepError):
+    """A check ended without proving what was asked, or had nothing to check (e.g. ``symrep check
+    --name`` matching no obligation, a derivation past its time budget): exit code 1."""

@@ -27,8 +27,10 @@ def test_help_lists_the_verbs(capsys):
 
 def test_check_json_reports_every_obligation_and_exits_zero(capsys):
     code, out, _ = run(capsys, "check", "--model", "scara", "--json")
-    records = json.loads(out)
+    document = json.loads(out)
+    records = document["results"]
     assert code == 0 and len(records) == 4
+    assert document["summary"]["proved"] == document["summary"]["total"] == 4
     for record in records:
         assert {"name", "model", "status", "seconds"} <= set(record)
         assert record["model"] == "scara" and record["status"] == "proved"
@@ -38,14 +40,16 @@ def test_check_exits_non_zero_when_an_obligation_fails(capsys, monkeypatch):
     failing = [Obligation("always_false", "toy", "0 = 1", lambda: Verdict(False, "1"))]
     monkeypatch.setattr(check_module, "all_obligations", lambda models=None: failing)
     code, out, _ = run(capsys, "check", "--json")
-    assert code == 1 and json.loads(out)[0]["status"] == "refuted"
+    assert code == 1 and json.loads(out)["results"][0]["status"] == "refuted"
 
 
 def test_derive_json_prints_the_symbolic_dynamics(capsys):
     code, out, _ = run(capsys, "derive", "scara", "--json")
     document = json.loads(out)
     assert code == 0 and document["kind"] == "serial_chain"
-    assert "cos(q2)" in document["quantities"]["M(q)"] and document["parameters"]["m_2"] == 2.0458
+    mass = document["quantities"]["M(q)"]
+    assert mass["shape"] == [2, 2] and "cos(q2)" in mass["expressions"][0][0]
+    assert document["parameters"]["m_2"] == 2.0458
 
 
 def test_bad_model_is_a_clear_error_and_emit_writes_nothing(capsys, tmp_path):

@@ -52,4 +52,4 @@ def test_derive_prints_the_derived_quantities():
     assert run.returncode == 0, run.stderr
     doc = json.loads(run.stdout)
     assert doc["kind"] == "motion_simulator" and doc["parameters"]["M_p"] == 750.0
-    assert doc["quantities"]["leg IK, branch +1: theta_3 (6)"] == "acos(p_y/n)"
+    assert doc["quantities"]["leg IK, branch +1: theta_3 (6)"] == {"expression": "acos(p_y/n)"}

@@ -77,5 +77,6 @@ def test_derive_prints_the_plant_and_the_controller(capsys):
     assert main(["derive", "pendulum", "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     assert document["kind"] == "nonlinear_class"
-    assert document["quantities"]["u_i, |z| >= eps (7)"] == "-350*x1 - 70*x2 + 350*xd0 + 70*xd1"  # -(20 + 0.5*10^2) z
-    assert "sign(" in document["quantities"]["u_f (7)"]
+    quantities = document["quantities"]
+    assert quantities["u_i, |z| >= eps (7)"] == {"expression": "-350*x1 - 70*x2 + 350*xd0 + 70*xd1"}  # -(20 + 0.5*10^2) z
+    assert "sign(" in quantities["u_f (7)"]["expression"]

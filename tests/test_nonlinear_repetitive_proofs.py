@@ -89,6 +89,6 @@ def test_symrep_check_passes_for_nonlinear_repetitive_including_the_violating_mo
     assert main(["check", "--model", "pendulum_violating", "--name", "*periodic"]) == 0
     capsys.readouterr()
     assert main(["check", "--name", "eq9_*", "--json"]) == 0    # standalone providers: no --model
-    records = [r for r in json.loads(capsys.readouterr().out) if r["model"] == "nonlinear_repetitive"]
+    records = [r for r in json.loads(capsys.readouterr().out)["results"] if r["model"] == "nonlinear_repetitive"]
     assert {r["name"]: r["status"] for r in records}["eq9_uf_printed"] == REFUTED_AS_EXPECTED
     assert len(records) == 7

@@ -18,9 +18,10 @@ def test_five_commands_from_urdf_to_a_built_library(tmp_path, capsys):
     assert main(["import", str(urdf), "-o", str(toml)]) == 0
     assert main(["derive", str(toml), "--json"]) == 0
     derived = json.loads(capsys.readouterr().out)
-    assert "inverse-dynamics" in derived["quantities"]["operations (function, mul, add, other)"]
+    operations = derived["quantities"]["operations (function, mul, add, other)"]["expressions"]
+    assert "inverse-dynamics" in [row[0] for row in operations]
     assert main(["check", "--model", str(toml), "--json"]) == 1          # undecided ones exit 1
-    statuses = {r["name"]: r["status"] for r in json.loads(capsys.readouterr().out)}
+    statuses = {r["name"]: r["status"] for r in json.loads(capsys.readouterr().out)["results"]}
     assert statuses["M_symmetric"] == statuses["Mdot_minus_2C_skew"] == "proved"
     assert statuses["lagrangian_equals_newton_euler"] == "undecided"
     assert "refuted" not in statuses.values()
@@ -38,7 +39,8 @@ def test_a_urdf_path_is_a_model_and_a_broken_one_is_one_line(capsys, tmp_path):
     urdf = Path(__file__).resolve().parent / "data" / "tilted_arm.urdf"
     assert main(["derive", str(urdf), "--json"]) == 0
     derived = json.loads(capsys.readouterr().out)
-    assert "inverse-dynamics" in derived["quantities"]["operations (function, mul, add, other)"]
+    operations = derived["quantities"]["operations (function, mul, add, other)"]["expressions"]
+    assert "inverse-dynamics" in [row[0] for row in operations]
     broken = tmp_path / "broken.urdf"
     broken.write_text("<robot name='x'><link name='a'/>")
     assert main(["derive", str(broken)]) == 2

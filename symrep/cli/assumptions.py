@@ -5,9 +5,9 @@ Exit status: 0 when every checkable assumption is verified, 1 when one is violat
 inconclusive (the report names it), 2 on a bad model file.
 """
 
-from rich.table import Table
+from rich.text import Text
 
-from symrep.cli.output import print_json, progress_bar, stdout
+from symrep.cli.output import print_json, print_table, progress_bar, stdout
 from symrep.errors import SymrepError
 from symrep.models import load_model
 
@@ -39,12 +39,10 @@ def run(args):
     if args.json:
         print_json({"model": model.name, "satisfied": ok, "checks": [c.as_json() for c in checks]})
     else:
-        table = Table("check", "assumption", "claim", "method", "status", "detail",
-                      title=f"{model.name}: assumptions of Theorem 1 on the region")
-        for c in checks:
-            table.add_row(c.name, c.assumption, c.claim, c.method,
-                          f"[{_COLOURS.get(c.status, 'white')}]{c.status}[/]", c.detail)
-        stdout.print(table)
-        stdout.print("[green]all checkable assumptions hold[/]" if ok
-                     else "[red]an assumption is violated or undecided (see above)[/]")
+        print_table(["check", "assumption", "claim", "method", "status", "detail"],
+                    [[c.name, c.assumption, c.claim, c.method, Text(c.status, style=_COLOURS.get(c.status, "white")),
+                      c.detail] for c in checks],
+                    title=f"{model.name}: assumptions of Theorem 1 on the region")
+        stdout.print(Text("all checkable assumptions hold", style="green") if ok
+                     else Text("an assumption is violated or undecided (see above)", style="red"), soft_wrap=True)
     return 0 if ok else 1

@@ -7,11 +7,11 @@ steps in registry order (:data:`symrep.apps.APPLICATIONS`); each returns summary
 
 import time
 
-from rich.table import Table
+from rich.text import Text
 
 from symrep.apps import APPLICATIONS
 from symrep.cli import demo_steps
-from symrep.cli.output import progress_bar, stderr, stdout
+from symrep.cli.output import print_table, progress_bar, stderr
 
 FOUNDATION = [
     ("prove every obligation", demo_steps.prove),
@@ -33,7 +33,7 @@ def register(subparsers):
 
 
 def run(args):
-    table = Table("step", "result", "seconds")
+    table = []
     failed = False
     for title, step in steps():
         stderr.rule(title)
@@ -41,9 +41,9 @@ def run(args):
         try:
             rows = step(progress_bar)
         except Exception as exc:  # the demo reports every step, then fails at the end
-            rows, failed = [(title, f"[red]FAILED: {type(exc).__name__}: {exc}[/]")], True
+            rows, failed = [(title, Text(f"FAILED: {type(exc).__name__}: {exc}", style="red"))], True
         elapsed = time.perf_counter() - start
         for i, (what, result) in enumerate(rows):
-            table.add_row(what, str(result), f"{elapsed:.1f}" if i == 0 else "")
-    stdout.print(table)
+            table.append([what, result, f"{elapsed:.1f}" if i == 0 else ""])
+    print_table(["step", "result", "seconds"], table)
     return 1 if failed else 0

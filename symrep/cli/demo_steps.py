@@ -31,9 +31,10 @@ def prove():
 
 def emit():
     """Regenerate generated/ (deterministic, atomic)."""
-    with progress_bar("deriving and emitting", len(committed_units(APPLICATIONS))) as advance:
-        files = render_tree(build_committed_units(APPLICATIONS), progress=advance,
-                            renamed_from=renames(APPLICATIONS))
+    with progress_bar("deriving", len(committed_units(APPLICATIONS))) as advance:
+        units = build_committed_units(APPLICATIONS, progress=advance)
+    with progress_bar("emitting", len(units)) as advance:
+        files = render_tree(units, progress=advance, renamed_from=renames(APPLICATIONS))
     write_tree(files, GENERATED)
     functions = sum(1 for name in files if name.startswith("casadi/"))
     return [("generated/", f"{len(files)} files, {functions} CasADi functions")]

@@ -1,8 +1,7 @@
 """``symrep derive MODEL``: derive a model symbolically and print the result."""
 
-import sympy as sp
-
-from symrep.cli.output import add_budget_argument, print_json, stderr, stdout
+from symrep.cli.output import add_budget_argument, number_text, pretty_text, print_json, stdout
+from symrep.errors import NotProvedError
 from symrep.kinds import kind_of
 from symrep.models import load_model
 from symrep.proofs.obligation import BudgetExceeded, time_budget
@@ -15,7 +14,9 @@ def register(subparsers):
                                    "as the model's values.")
     parser.add_argument("model", help="shipped model name or path to a TOML file")
     parser.add_argument("--numeric", action="store_true", help="substitute the parameter values")
-    parser.add_argument("--json", action="store_true", help="print as JSON (expressions as strings)")
+    parser.add_argument("--json", action="store_true",
+                        help="print as JSON: matrices {shape, rows} of numbers or {shape, expressions} "
+                        "of expression text (docs/schemas/derive.schema.json)")
     add_budget_argument(parser, "of the derivation")
     parser.set_defaults(run=run)
 
@@ -26,15 +27,15 @@ def run(args):
         with time_budget(args.budget):
             quantities, parameters = kind_of(args.model).describe(args.model, numeric=args.numeric)
     except BudgetExceeded as exc:
-        stderr.print(f"symrep: derive {model.name}: undecided ({exc})", markup=False, highlight=False)
-        return 1
+        raise NotProvedError(f"derive {model.name}: undecided ({exc})") from None
     if args.json:
-        print_json({"model": model.name, "kind": model.kind, "parameters": parameters,
-                    "quantities": {k: sp.sstr(v) for k, v in quantities.items()}})
+        print_json({"model": model.name, "kind": model.kind, "numeric": args.numeric,
+                    "parameters": parameters, "quantities": quantities})
         return 0
     stdout.print(f"[bold]{model.name}[/] ({model.kind}): {model.description}")
     for name, value in quantities.items():
         stdout.print(f"\n[bold]{name}[/] =")
-        stdout.print(sp.pretty(value, use_unicode=True, wrap_line=False), soft_wrap=True, highlight=False)
-    stdout.print("\nparameters: " + ", ".join(f"{k} = {v:g}" for k, v in parameters.items()))
+        stdout.print(pretty_text(value), soft_wrap=True, highlight=False, markup=False)
+    stdout.print("\nparameters: " + ", ".join(f"{k} = {number_text(v)}" for k, v in parameters.items()),
+                 soft_wrap=True, highlight=False, markup=False)
     return 0

@@ -11,7 +11,7 @@ and files symrep did not write are kept.
 
 from pathlib import Path
 
-from symrep.application import build_committed_units, committed_units, renames
+from symrep.application import build_units, committed_units, renames
 from symrep.apps import APPLICATIONS
 from symrep.cli.output import progress_bar, stderr
 from symrep.codegen.emit import render_tree
@@ -54,28 +54,26 @@ def _application_units():
 
 
 def _selected(args):
-    """``(count, build() -> [EmitUnit], renamed_from)`` for the arguments (nothing derived yet)."""
+    """``([(label, build() -> EmitUnit or [EmitUnit])], renamed_from)`` for the arguments (nothing
+    derived yet)."""
     functions = _functions(args)
     if args.all:
         if args.models or args.unit:
             raise SymrepError("emit: --all emits the committed tree; give no MODEL or --unit with it")
         if args.precision != "double":
             raise SymrepError("emit: the committed tree is double; give --precision with a MODEL or --unit")
-        return (len(committed_units(APPLICATIONS)), lambda: build_committed_units(APPLICATIONS),
-                renames(APPLICATIONS))
+        return committed_units(APPLICATIONS), renames(APPLICATIONS)
     if not args.models and not args.unit:
         raise SymrepError("emit: give --all, a MODEL (shipped name, .toml or .urdf path) or --unit APP")
     apps = {app.name: app for app in APPLICATIONS}
 
-    def build():
-        units = [u for ref in dict.fromkeys(args.models)
-                 for u in emission_units(ref, args.precision, functions)]
-        for name in args.unit:
-            app = apps[name]
-            built = app.units(**unit_options(f"unit {name}", args.precision, None, app.unit_precisions))
-            units.extend(built if isinstance(built, (list, tuple)) else [built])
-        return units
-    return len(args.models) + len(args.unit), build, None
+    entries = [(ref, lambda ref=ref: emission_units(ref, args.precision, functions))
+               for ref in dict.fromkeys(args.models)]
+    for name in args.unit:
+        app = apps[name]
+        entries.append((name, lambda app=app, name=name: app.units(
+            **unit_options(f"unit {name}", args.precision, None, app.unit_precisions))))
+    return entries, None
 
 
 def _functions(args):
@@ -91,22 +89,26 @@ def _functions(args):
 
 
 def run(args):
-    count, build, renamed_from = _selected(args)
+    entries, renamed_from = _selected(args)
     if not args.all and args.out.resolve() == DEFAULT_OUT and not args.check:
         raise SymrepError("emit: a partial emit would replace the committed generated/; pass --out DIR")
     if args.check:
-        return _check(args.out, _render(count, build, renamed_from))
+        return _check(args.out, _render(entries, renamed_from))
     with output_folder(args.out, force=args.force) as folder:   # fails fast, before deriving
-        files = _render(count, build, renamed_from)
+        files = _render(entries, renamed_from)
         removed = folder.commit(files)
     stderr.print(f"wrote {len(files)} files to {args.out}"
                  + (f", removed {len(removed)} stale" if removed else ""))
     return 0
 
 
-def _render(count, build, renamed_from):
-    with progress_bar("deriving and emitting", count) as advance:
-        return render_tree(build(), progress=advance, renamed_from=renamed_from)
+def _render(entries, renamed_from):
+    """Derive the units (one step per model or application), then render them (one step per
+    unit: a model may yield several units, so the second total is known only after the first)."""
+    with progress_bar("deriving", len(entries)) as advance:
+        units = build_units(entries, progress=advance)
+    with progress_bar("emitting", len(units)) as advance:
+        return render_tree(units, progress=advance, renamed_from=renamed_from)
 
 
 def _check(out, files):

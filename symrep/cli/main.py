@@ -3,7 +3,8 @@
 Exit codes (README.md, "Exit codes"): 0 ok; 1 a check or assumption not proved; 2 usage or invalid
 model (also an output place that cannot be written); 3 domain (e.g. an unreachable pose);
 130 interrupted (Ctrl-C). Anything a user can cause ends in one line per problem on stderr,
-never a traceback.
+never a traceback; with ``--json`` the same problems are also printed on stdout as one
+``{"error": {...}}`` document (:func:`symrep.cli.output.error_document`).
 """
 
 import argparse
@@ -12,7 +13,8 @@ import sys
 import warnings
 
 from symrep import __version__
-from symrep.errors import DomainError, SymrepError
+from symrep.cli.output import error_document, print_json
+from symrep.errors import DomainError, NotProvedError, SymrepError
 
 EXIT_OK, EXIT_NOT_PROVED, EXIT_USAGE, EXIT_DOMAIN, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
@@ -30,9 +32,33 @@ COMMAND_MODULES = [
 ]
 
 
+class _UsageError(Exception):
+    """Raised by :class:`_ArgumentParser` instead of exiting, so that ``main`` can also print it as JSON."""
+
+    def __init__(self, parser, message):
+        super().__init__(message)
+        self.parser = parser
+
+
+class _UsageProblem(str):
+    """An argparse message; ``field`` is the option it names (``argument --budget: ...``), if any."""
+
+    @property
+    def field(self):
+        head, sep, _ = self.partition(": ")
+        return head.removeprefix("argument ") if sep and head.startswith("argument ") else None
+
+
+class _ArgumentParser(argparse.ArgumentParser):
+    """argparse whose usage errors reach :func:`main` (subparsers inherit the class)."""
+
+    def error(self, message):
+        raise _UsageError(self, message)
+
+
 def build_parser():
     """The argument parser with every verb registered."""
-    parser = argparse.ArgumentParser(
+    parser = _ArgumentParser(
         prog="symrep",
         description="Derive, prove and emit the models and controllers of three control papers.",
         epilog="exit codes: 0 ok, 1 a check or assumption not proved, 2 usage or invalid model, "
@@ -42,14 +68,6 @@ def build_parser():
     for module in COMMAND_MODULES:
         importlib.import_module(module).register(subparsers)
     return parser
-
-
-def error_lines(exc):
-    """The lines printed for a symrep error: one per problem when it carries several (``errors``)."""
-    problems = getattr(exc, "errors", None)
-    if isinstance(problems, (list, tuple)) and problems:
-        return [str(p) for p in problems]
-    return [str(exc)]
 
 
 def _os_error_line(exc):
@@ -69,11 +87,19 @@ def _raised_by_the_toml_parser(exc):
     return False
 
 
-def _fail(lines, code):
-    for line in lines:
-        # One line per problem: a newline inside a message would look like a second problem.
-        print("symrep: error: " + " ".join(str(line).split()), file=sys.stderr)
-    return code
+class _Failure:
+    """Prints a failure: one line per problem on stderr and, with ``--json``, the error document."""
+
+    def __init__(self, argv):
+        self.json = "--json" in argv   # until the arguments are parsed
+
+    def __call__(self, problems, code):
+        for line in problems:
+            # One line per problem: a newline inside a message would look like a second problem.
+            print("symrep: error: " + " ".join(str(line).split()), file=sys.stderr)
+        if self.json:
+            print_json(error_document(problems, code))
+        return code
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None):
@@ -81,29 +107,54 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
     print("symrep: warning: " + " ".join(str(message).split()), file=sys.stderr if file is None else file)
 
 
+def error_problems(exc):
+    """The problems of a symrep error: the ones it carries (``errors``), else itself."""
+    problems = getattr(exc, "errors", None)
+    if isinstance(problems, (list, tuple)) and problems:
+        return list(problems)
+    return [exc]
+
+
 def main(argv=None):
-    """Parse ``argv`` and run the verb; returns the process exit code (see the module docstring)."""
+    """Parse ``argv`` and run the verb; returns the process exit code (see the module docstring).
+
+    A usage error exits (``SystemExit(2)``) after argparse's usage and message on stderr.
+    """
     warnings.showwarning = _show_warning
+    argv = sys.argv[1:] if argv is None else list(argv)
+    fail = _Failure(argv)
     try:
         parser = build_parser()
-        args = parser.parse_args(argv)   # usage errors: argparse prints one line and exits 2
+        try:
+            args = parser.parse_args(argv)
+        except _UsageError as exc:
+            exc.parser.print_usage(sys.stderr)
+            print(f"{exc.parser.prog}: error: {exc}", file=sys.stderr)
+            if fail.json:
+                print_json(error_document([_UsageProblem(str(exc))], EXIT_USAGE))
+            raise SystemExit(EXIT_USAGE) from None
+        fail.json = bool(getattr(args, "json", False))
         return int(args.run(args) or 0)
     except KeyboardInterrupt:
         print("symrep: interrupted; nothing written", file=sys.stderr)
+        if fail.json:
+            print_json(error_document(["interrupted; nothing written"], EXIT_INTERRUPTED))
         return EXIT_INTERRUPTED
+    except NotProvedError as exc:
+        return fail(error_problems(exc), EXIT_NOT_PROVED)
     except DomainError as exc:
-        return _fail(error_lines(exc), EXIT_DOMAIN)
+        return fail(error_problems(exc), EXIT_DOMAIN)
     except SymrepError as exc:
-        return _fail(error_lines(exc), EXIT_USAGE)
+        return fail(error_problems(exc), EXIT_USAGE)
     except OSError as exc:
         # E.g. an output place that is read-only or vanished mid-run: the user's to fix.
-        return _fail([_os_error_line(exc)], EXIT_USAGE)
+        return fail([_os_error_line(exc)], EXIT_USAGE)
     except RecursionError:
-        return _fail(["input nested too deeply to process"], EXIT_USAGE)
+        return fail(["input nested too deeply to process"], EXIT_USAGE)
     except ValueError as exc:
         if not _raised_by_the_toml_parser(exc):
             raise   # a bug, not an input: keep the traceback
-        return _fail([f"model file is not readable TOML: {exc}"], EXIT_USAGE)
+        return fail([f"model file is not readable TOML: {exc}"], EXIT_USAGE)
 
 
 if __name__ == "__main__":

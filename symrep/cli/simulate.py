@@ -13,11 +13,9 @@ key and its valid range (and refuses keys it does not know).
 import argparse
 from pathlib import Path
 
-from rich.table import Table
-
 from symrep.application import find
 from symrep.apps import APPLICATIONS
-from symrep.cli.output import print_json, progress_bar, stderr, stdout
+from symrep.cli.output import print_json, print_table, progress_bar, stderr, stdout
 from symrep.errors import SymrepError
 
 DEFAULT_OUT = Path("out")
@@ -73,12 +71,9 @@ def parse_params(pairs):
 
 def _print_tables(document):
     for spec in document.get("tables", []):
-        table = Table(*spec["columns"], title=spec.get("title"))
-        for row in spec["rows"]:
-            table.add_row(*[str(cell) for cell in row])
-        stdout.print(table)
+        print_table(spec["columns"], spec["rows"], title=spec.get("title"))
     for path in document.get("plots", []):
-        stdout.print(f"plot: {path}")
+        stdout.print(f"plot: {path}", soft_wrap=True, markup=False, highlight=False)
 
 
 def run(args):

@@ -2,9 +2,8 @@
 report N2, the uncancelled zeros and the admissible repetitive gain range."""
 
 import sympy as sp
-from rich.table import Table
 
-from symrep.cli.output import print_json, stdout
+from symrep.cli.output import print_json, print_table
 
 
 def register(subparsers):
@@ -59,19 +58,22 @@ def _poly_text(coefficients):
     return " + ".join(terms).replace("+ -", "- ")
 
 
+def _zero_text(zero):
+    """A zero of :func:`design` (real, or ``[re, im]``) as ``%.6g`` text."""
+    return f"{zero:.6g}" if isinstance(zero, float) else f"{zero[0]:.6g}{zero[1]:+.6g}j"
+
+
 def run(args):
     document = design(args.num, args.den, args.dt, args.discrete, args.radius, args.q_order)
     if args.json:
         print_json(document)
         return 0
     plant, ff = document["plant"], document["feedforward"]
-    table = Table("quantity", "value", title="Kim, Kim & Ahn feedforward design")
-    table.add_row("G_s(z^-1)", f"z^-{plant['delay']} ({_poly_text(plant['num'])}) / "
-                  f"({_poly_text(plant['den'])})")
-    table.add_row("G_f(z^-1)", f"({_poly_text(ff['num'])}) / ({_poly_text(ff['den'])})  [{ff['method']}]")
-    table.add_row("N2", str(document["preview"]))
-    table.add_row("uncancelled zeros", ", ".join(map(str, document["unstable_zeros"])) or "none")
     kr = document["kr_range"]
-    table.add_row("admissible k_r", f"({kr[0]:.6g}, {kr[1]:.6g})" if kr else "empty")
-    stdout.print(table)
+    rows = [["G_s(z^-1)", f"z^-{plant['delay']} ({_poly_text(plant['num'])}) / ({_poly_text(plant['den'])})"],
+            ["G_f(z^-1)", f"({_poly_text(ff['num'])}) / ({_poly_text(ff['den'])})  [{ff['method']}]"],
+            ["N2", document["preview"]],
+            ["uncancelled zeros", ", ".join(map(_zero_text, document["unstable_zeros"])) or "none"],
+            ["admissible k_r", f"({kr[0]:.6g}, {kr[1]:.6g})" if kr else "empty"]]
+    print_table(["quantity", "value"], rows, title="Kim, Kim & Ahn feedforward design")
     return 0

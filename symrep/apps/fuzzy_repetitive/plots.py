@@ -32,7 +32,8 @@ def case_figure(gf, tuning, result, summary):
         axes[axis].plot(t, e[:, axis], lw=0.7)
         axes[axis].axhline(limit, color="r", lw=0.5, ls="--")
         axes[axis].axhline(-limit, color="r", lw=0.5, ls="--")
-        axes[axis].axvline(summary["convergence_time_s"][axis], color="k", lw=0.5, ls=":")
+        if summary["convergence_time_s"][axis] is not None:   # None: not reached within the run
+            axes[axis].axvline(summary["convergence_time_s"][axis], color="k", lw=0.5, ls=":")
         axes[axis].set_ylabel(f"e{axis + 1} (rad)")
     axes[1].set_xlabel("t (s)")
     gains = result["gain"][PERIOD - 1::PERIOD]

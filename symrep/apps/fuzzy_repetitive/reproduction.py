@@ -15,6 +15,7 @@ import numpy as np
 
 from symrep.simulation.params import Param, parse_params
 from symrep.simulation.progress import no_progress
+from symrep.simulation.reach import reach_text
 from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.control.repetitive_controller import DiscreteRepetitiveController
 from symrep.apps.fuzzy_repetitive.design import PERIOD, SAMPLE_TIME, controller_designs
@@ -156,6 +157,20 @@ def convergence_times(e, h, thresholds=THRESHOLDS, first=1):
     return times
 
 
+def reached(e, rows_per_period, thresholds=THRESHOLDS):
+    """Per axis, True when |e| stays within its threshold over the whole last period of the run:
+    otherwise the run ended before the error settled, and its last exceedance is no convergence
+    time ("not reached within N periods")."""
+    last = np.abs(e[-rows_per_period:])
+    return [bool(np.all(last[:, axis] <= limit)) for axis, limit in enumerate(thresholds)]
+
+
+def reached_times(e, h, rows_per_period, first=1):
+    """``(times, reached)``: :func:`convergence_times`, None on an axis not :func:`reached`."""
+    ok = reached(e, rows_per_period)
+    return [t if r else None for t, r in zip(convergence_times(e, h, first=first), ok)], ok
+
+
 def envelope(e_fine, substeps):
     """max |e| per period and axis, shape (periods, 2)."""
     per_period = PERIOD * substeps
@@ -169,12 +184,20 @@ def final_gains(result):
 
 
 def case_summary(gf, tuning, result):
-    """The JSON record of one case, with the paper's numbers beside ours."""
+    """The JSON record of one case, with the paper's numbers beside ours.
+
+    ``convergence_time_s`` is None on an axis whose error has not settled by the last period
+    (``reached`` false there).
+    """
+    substeps = round(SAMPLE_TIME / result["h"])
+    times, ok = reached_times(result["e_fine"], result["h"], PERIOD * substeps)
+    sampled, _ = reached_times(result["e"], SAMPLE_TIME, PERIOD, first=0)
     return {"gf": gf, "tuning": tuning,
-            "convergence_time_s": convergence_times(result["e_fine"], result["h"]),
+            "convergence_time_s": times, "reached": ok,
+            "periods": result["e"].shape[0] // PERIOD,
             "final_gain": final_gains(result),
             # the same criterion on the 40 ms samples the controller sees (no inter-sample peaks)
-            "convergence_time_sampled_s": convergence_times(result["e"], SAMPLE_TIME, first=0),
+            "convergence_time_sampled_s": sampled,
             "first_period_max_abs_e": [float(x) for x in envelope(result["e_fine"], round(
                 SAMPLE_TIME / result["h"]))[0]],
             "paper": PAPER[(gf, tuning)], "wall_time_s": result["seconds"]}
@@ -247,17 +270,23 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_pro
 
 
 def expected_shape(cases):
-    """The paper's qualitative claims, evaluated on our numbers (reported, not asserted)."""
+    """The paper's qualitative claims, evaluated on our numbers (reported, not asserted); a claim
+    on convergence times is None (not decided) when a case it compares did not converge."""
     by = {(c["gf"], c["tuning"]): c for c in cases}
     t = lambda gf, tuning: by[(gf, tuning)]["convergence_time_s"]   # noqa: E731
+
+    def no_later(first, second):
+        if None in first or None in second:
+            return None
+        return all(a <= b for a, b in zip(first, second))
+
     return {
-        "fuzzy_no_slower_exact": all(a <= b for a, b in zip(t("exact", "fuzzy"), t("exact", "fixed"))),
-        "fuzzy_no_slower_perturbed": all(a <= b for a, b in zip(t("perturbed", "fuzzy"),
-                                                                  t("perturbed", "fixed"))),
+        "fuzzy_no_slower_exact": no_later(t("exact", "fuzzy"), t("exact", "fixed")),
+        "fuzzy_no_slower_perturbed": no_later(t("perturbed", "fuzzy"), t("perturbed", "fixed")),
         "fuzzy_gain_larger_under_model_error": all(
             a > b for a, b in zip(by[("perturbed", "fuzzy")]["final_gain"],
                                   by[("exact", "fuzzy")]["final_gain"])),
-        "model_error_slows_fixed": all(a >= b for a, b in zip(t("perturbed", "fixed"), t("exact", "fixed"))),
+        "model_error_slows_fixed": no_later(t("exact", "fixed"), t("perturbed", "fixed")),
     }
 
 
@@ -265,7 +294,7 @@ def _tables(document):
     rows = []
     for c in document["cases"]:
         ours, paper = c["convergence_time_s"], c["paper"]["convergence_time_s"]
-        rows.append([f"{c['gf']}/{c['tuning']}", f"{ours[0]:.2f} / {ours[1]:.2f}",
+        rows.append([f"{c['gf']}/{c['tuning']}", " / ".join(reach_text(t, c["periods"]) for t in ours),
                      f"{paper[0]} / {paper[1]}",
                      f"{c['final_gain'][0]:.3f} / {c['final_gain'][1]:.3f}",
                      f"{c['paper']['final_gain'][0]} / {c['paper']['final_gain'][1]}"])
@@ -285,7 +314,7 @@ def _tables(document):
         extra.append(["envelope change on halving the step",
                       f"{100 * document['step_halving']['max_relative_envelope_change']:.3f} %"])
     for key, value in document["expected_shape"].items():
-        extra.append([key.replace("_", " "), str(value)])
+        extra.append([key.replace("_", " "), "not decided (a case did not converge)" if value is None else str(value)])
     tables.append({"title": "checks", "columns": ["what", "value"], "rows": extra})
     return tables
 
@@ -298,7 +327,8 @@ def demo_rows(progress=no_progress):
         t, k = c["convergence_time_s"], c["final_gain"]
         paper = c["paper"]
         rows.append((f"fuzzy repetitive {c['gf']}/{c['tuning']}: convergence t1/t2, final k_r",
-                     f"{t[0]:.1f}/{t[1]:.1f} s, {k[0]:.3f}/{k[1]:.3f} (paper "
+                     f"{'/'.join(reach_text(x, c['periods'], digits=1, unit=' s') for x in t)}, "
+                     f"{k[0]:.3f}/{k[1]:.3f} (paper "
                      f"{paper['convergence_time_s'][0]}/{paper['convergence_time_s'][1]} s, "
                      f"{paper['final_gain'][0]}/{paper['final_gain'][1]})"))
     sil = max(max(r["e"], r["ur"], r["gain"]) for r in document["sil_max_abs_difference"])

@@ -5,7 +5,8 @@ Reported (``--json`` gives the same document):
 
 * ``convergence``: |z(t)| against the proved envelope (15), corrected,
   ``sqrt((2/g_l) V1(0) e^(-eta t) + r^2)`` with ``eta = k_a/(2 g_u)``, ``r^2 = 1/(2 g_l k_s eta)``,
-  while the robust branch acts; when z first enters R_z = {|z| <= r} and the largest |z| after it.
+  while the robust branch acts; when z first enters R_z = {|z| <= r} (``reached`` false and a null
+  ``entry_time`` when it does not within the run) and the largest |z| after it.
 * ``periods``: per period max|e|, max|z|, total variation of u, ``max|u_i^(j) - u_i^(j-1)|`` (the
   learning term period by period) and the RMS of ``u_i - u_d``.
 * ``comparison``: the same plant and reference with u_f replaced by ``-(alpha/2) z - K sign(z)``
@@ -21,6 +22,7 @@ import sympy as sp
 
 from symrep.simulation.params import Param, parse_params
 from symrep.simulation.progress import no_progress
+from symrep.simulation.reach import reach_text
 from symrep.control.nonlinear_repetitive.controller import NonlinearRepetitiveController, classic_switching
 from symrep.simulation.nonlinear_class_plant import Plant
 from symrep.errors import SymrepError
@@ -100,6 +102,7 @@ def convergence(model, trajectory, plant_g0, figures):
             "max_ratio_to_envelope_robust_phase": float(np.max(z[phase] / envelope[phase])) if first_learning else 0.0,
             "envelope_holds_robust_phase": bool(np.all(z[phase] <= envelope[phase])),
             "envelope_holds_robust_samples": bool(np.all(z[robust] <= envelope[robust])),
+            "reached": entry is not None,
             "entry_time": None if entry is None else float(trajectory.t[entry]),
             # time at which the envelope (15) itself reaches eps: z is below eps by then at the latest
             "envelope_time_to_eps": (float(np.log(2 / c["g_l"] * V1_0 / (c["eps"]**2 - radius**2)) / rate)
@@ -120,7 +123,7 @@ def _summary(rows):
 
 def _tables(result):
     rows = [[r["period"], f"{r['max_abs_e']:.3e}", f"{r['max_abs_z']:.3e}", f"{r['total_variation_u']:.1f}",
-             f"{r.get('max_abs_delta_u_i', float('nan')):.3e}", f"{r['rms_u_i_minus_u_d']:.3e}"]
+             f"{r['max_abs_delta_u_i']:.3e}" if "max_abs_delta_u_i" in r else "-", f"{r['rms_u_i_minus_u_d']:.3e}"]
             for r in result["periods"]]
     p, k = result["comparison"]["paper"], result["comparison"]["classic"]
     conv = result["convergence"]["paper_rate"]
@@ -140,7 +143,9 @@ def _tables(result):
          "rows": [[f"{v['eta']:g}", f"{v['radius']:.4f}", v["envelope_holds_robust_phase"],
                    f"{result['convergence']['first_learning_time']:.3f}",
                    "-" if v["envelope_time_to_eps"] is None else f"{v['envelope_time_to_eps']:.3f}",
-                   v["entry_time"], f"{v['max_abs_z_after_entry']:.4f}", v["stays_after_entry"]]
+                   reach_text(v["entry_time"], result["period_count"], digits=3),
+                   "-" if v["max_abs_z_after_entry"] is None else f"{v['max_abs_z_after_entry']:.4f}",
+                   "-" if v["stays_after_entry"] is None else v["stays_after_entry"]]
                   for v in (conv, result["convergence"]["sharp_rate"])]},
     ]
 
@@ -193,7 +198,8 @@ def demo_rows(progress=no_progress):
     conv = result["convergence"]["paper_rate"]
     paper, classic = result["comparison"]["paper"], result["comparison"]["classic"]
     return [
-        ("nonlinear repetitive: z into R_z", f"r = {conv['radius']:.3f} entered at t = {conv['entry_time']} s, "
+        ("nonlinear repetitive: z into R_z", f"r = {conv['radius']:.3f} entered at t = "
+                                 f"{reach_text(conv['entry_time'], result['period_count'], digits=3, unit=' s')}, "
                                  f"stays: {conv['stays_after_entry']}, under envelope (15): "
                                  f"{conv['envelope_holds_robust_phase']}"),
         ("nonlinear repetitive: max|e| last period", f"{paper['steady_state_max_abs_e']:.2e} rad (classic "
