@@ -78,5 +78,6 @@ def test_derive_prints_the_plant_and_the_controller(capsys):
     document = json.loads(capsys.readouterr().out)
     assert document["kind"] == "nonlinear_class"
     quantities = document["quantities"]
-    assert quantities["u_i, |z| >= eps (7)"] == {"expression": "-350*x1 - 70*x2 + 350*xd0 + 70*xd1"}  # -(20 + 0.5*10^2) z
+    # -(20 + 0.5*10^2) z
+    assert quantities["u_i, |z| >= eps (7)"] == {"expression": "-350*x1 - 70*x2 + 350*xd0 + 70*xd1"}
     assert "sign(" in quantities["u_f (7)"]["expression"]

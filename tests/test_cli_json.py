@@ -1,0 +1,150 @@
+"""Every ``--json`` document is plain JSON data valid against its verb's schema (docs/schemas/),
+errors included (issue 12, item 5)."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from jsonschema import Draft202012Validator
+from referencing import Registry, Resource
+
+from symrep.cli.main import main
+from symrep.cli.output import json_value
+
+SCHEMAS = Path(__file__).resolve().parents[1] / "docs" / "schemas"
+
+
+def _schemas():
+    documents = {p.name.removesuffix(".schema.json"): json.loads(p.read_text()) for p in SCHEMAS.glob("*.schema.json")}
+    registry = Registry().with_resources([(s["$id"], Resource.from_contents(s)) for s in documents.values()])
+    return documents, registry
+
+
+DOCUMENTS, REGISTRY = _schemas()
+
+
+def validator(verb):
+    return Draft202012Validator(DOCUMENTS[verb], registry=REGISTRY)
+
+
+def run_json(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr().out
+    return code, json.loads(out)
+
+
+def valid(verb, document):
+    errors = [e.message for e in validator(verb).iter_errors(document)]
+    assert not errors, errors[:3]
+    return document
+
+
+def test_every_schema_is_a_valid_draft_2020_12_schema():
+    assert {"derive", "check", "simulate", "zpetc", "assumptions", "ik", "fk", "workspace"} <= set(DOCUMENTS)
+    for schema in DOCUMENTS.values():
+        Draft202012Validator.check_schema(schema)
+
+
+def test_derive_json_is_valid_with_matrices_as_shape_and_expressions(capsys):
+    code, document = run_json(capsys, "derive", "scara", "--numeric", "--json")
+    assert code == 0 and valid("derive", document)["numeric"] is True
+    mass = document["quantities"]["M(q)"]
+    assert mass["shape"] == [2, 2] and mass["expressions"][1][1] == "0.012672837978"
+    assert document["quantities"]["g(q)"] == {"shape": [2, 1], "rows": [[0], [0]]}
+    assert "Matrix(" not in json.dumps(document)
+    code, document = run_json(capsys, "derive", "pendulum", "--json")
+    assert code == 0 and valid("derive", document)["kind"] == "nonlinear_class"
+
+
+def test_check_json_is_valid_and_has_a_summary(capsys):
+    code, document = run_json(capsys, "check", "--model", "scara", "--name", "M_*", "--json")
+    assert code == 0 and valid("check", document)["summary"]["proved"] == 2 == len(document["results"])
+
+
+def test_zpetc_ik_fk_workspace_json_are_valid(capsys, tmp_path):
+    code, document = run_json(capsys, "zpetc", "--num", "1", "--den", "1", "3", "2", "--dt", "0.01", "--json")
+    assert code == 0 and valid("zpetc", document)["preview"] == 1
+    code, ik = run_json(capsys, "ik", "--roll", "0.1", "--pitch", "0.05", "--json")
+    assert code == 0 and len(valid("ik", ik)["theta1"]) == 2
+    code, fk = run_json(capsys, "fk", "--theta11", repr(ik["theta1"][0]), "--theta12", repr(ik["theta1"][1]),
+                        "--guess", "0.1", "0.05", "--json")
+    assert code == 0 and abs(valid("fk", fk)["roll"] - 0.1) <= 1e-9 and abs(fk["pitch"] - 0.05) <= 1e-9
+    # +-80 deg: part of the grid is unreachable, so the (slow) reference plots are skipped
+    code, document = run_json(capsys, "workspace", "--points", "3", "--range-deg", "80", "--out", str(tmp_path),
+                              "--json")
+    assert code == 0 and 0 < valid("workspace", document)["reachable_fraction"] < 1 and document["failures"]
+
+
+def test_simulate_json_is_valid(capsys, tmp_path):
+    code, document = run_json(capsys, "simulate", "fuzzy-repetitive", "--no-plots", "--json",
+                              "--param", "periods=3", "--param", "substeps=4", "--param", "sil=0",
+                              "--param", "halving_check=0")
+    assert code == 0 and len(valid("simulate", document)["cases"]) == 4
+
+
+@pytest.mark.parametrize("argv, verb, exit_code, field", [
+    (("ik", "--roll", "1.5", "--pitch", "0", "--json"), "ik", 3, None),
+    (("check", "--model", "scara", "--name", "no_such_*", "--json"), "check", 1, None),
+    (("simulate", "nonlinear-repetitive", "--param", "periods=1", "--json", "--no-plots"), "simulate", 2, None),
+    (("derive", "no_such_model", "--json"), "derive", 2, None),
+    (("zpetc", "--num", "1", "--den", "1", "1", "--dt", "0", "--json"), "zpetc", 2, None),
+])
+def test_errors_with_json_print_the_error_object_on_stdout(capsys, argv, verb, exit_code, field):
+    code, document = run_json(capsys, *argv)
+    error = valid(verb, document)["error"]
+    assert code == exit_code == error["exit_code"] and error["message"] and error["problems"]
+
+
+def test_a_usage_error_with_json_names_the_option(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["check", "--budget", "soon", "--json"])
+    captured = capsys.readouterr()
+    error = valid("check", json.loads(captured.out))["error"]
+    assert stop.value.code == 2 == error["exit_code"] and error["field"] == "--budget"
+    assert "--budget" in captured.err
+
+
+def test_a_model_error_names_its_field(capsys, tmp_path):
+    from symrep.models.loading import resolve_model_path
+
+    bad = tmp_path / "bad.toml"
+    bad.write_text(resolve_model_path("scara").read_text().replace("mass = 6.5225", "mass = -1.0"))
+    code, document = run_json(capsys, "derive", str(bad), "--json")
+    assert code == 2 and valid("derive", document)["error"]["field"] == "joints[0].link.mass"
+
+
+def test_a_sympy_string_where_a_number_or_matrix_is_expected_fails_validation(capsys):
+    code, document = run_json(capsys, "derive", "scara", "--numeric", "--json")
+    assert code == 0 and valid("derive", document)
+    corrupted = json.loads(json.dumps(document))
+    corrupted["quantities"]["M(q)"] = sp.sstr(sp.Matrix([[1, 2], [3, 4]]))      # the old output
+    assert not validator("derive").is_valid(corrupted)
+    corrupted = json.loads(json.dumps(document))
+    corrupted["parameters"]["m_2"] = "2.0458"
+    assert not validator("derive").is_valid(corrupted)
+    corrupted = json.loads(json.dumps(document))
+    corrupted["quantities"]["M(q)"]["expressions"][0][0] = "Matrix([[1]])"
+    assert not validator("derive").is_valid(corrupted)
+    code, checked = run_json(capsys, "check", "--model", "scara", "--name", "M_symmetric", "--json")
+    corrupted = json.loads(json.dumps(checked))
+    corrupted["results"][0]["seconds"] = "0.5"
+    assert not validator("check").is_valid(corrupted)
+    corrupted = json.loads(json.dumps(checked))
+    corrupted["summary"]["extra"] = 1
+    assert not validator("check").is_valid(corrupted)
+
+
+def test_the_encoder_gives_numbers_nested_lists_and_matrix_objects():
+    x = sp.Symbol("x")
+    assert json_value(sp.Matrix([[1, sp.Rational(1, 2)], [0, sp.Float(0.1) * 3]])) == {
+        "shape": [2, 2], "rows": [[1, 0.5], [0, 0.30000000000000004]]}
+    assert json_value(sp.Matrix([[x * sp.Float(0.0243613864)]])) == {"shape": [1, 1],
+                                                                      "expressions": [["0.0243613864*x"]]}
+    assert json_value(sp.cos(x)) == {"expression": "cos(x)"}
+    assert json_value(np.arange(6.0).reshape(2, 3)) == {"shape": [2, 3], "rows": [[0, 1, 2], [3, 4, 5]]}
+    assert json_value({"a": [np.float64(np.nan), np.int64(2), np.bool_(True), float("inf")]}) == {
+        "a": [None, 2, True, None]}
+    with pytest.raises(TypeError):
+        json_value(object())
