@@ -1,44 +1,27 @@
 """Every ``--json`` document is plain JSON data valid against its verb's schema (docs/schemas/),
-errors included (issue 12, item 5)."""
+errors included (issue 12, item 5).
+
+The slow reproductions are validated where their tests already run them: ``simulate hinf-pid``
+in test_hinf_pid_simulation.py, ``simulate nonlinear-repetitive`` in
+test_nonlinear_repetitive_simulation.py, ``assumptions`` in test_nonlinear_repetitive_assumptions.py.
+"""
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
 from jsonschema import Draft202012Validator
-from referencing import Registry, Resource
 
+from cli_schemas import DOCUMENTS, validate as valid, validator
 from symrep.cli.main import main
 from symrep.cli.output import json_value
-
-SCHEMAS = Path(__file__).resolve().parents[1] / "docs" / "schemas"
-
-
-def _schemas():
-    documents = {p.name.removesuffix(".schema.json"): json.loads(p.read_text()) for p in SCHEMAS.glob("*.schema.json")}
-    registry = Registry().with_resources([(s["$id"], Resource.from_contents(s)) for s in documents.values()])
-    return documents, registry
-
-
-DOCUMENTS, REGISTRY = _schemas()
-
-
-def validator(verb):
-    return Draft202012Validator(DOCUMENTS[verb], registry=REGISTRY)
 
 
 def run_json(capsys, *argv):
     code = main(list(argv))
     out = capsys.readouterr().out
     return code, json.loads(out)
-
-
-def valid(verb, document):
-    errors = [e.message for e in validator(verb).iter_errors(document)]
-    assert not errors, errors[:3]
-    return document
 
 
 def test_every_schema_is_a_valid_draft_2020_12_schema():

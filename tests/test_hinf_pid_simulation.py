@@ -6,6 +6,7 @@ import json
 import numpy as np
 import pytest
 
+from cli_schemas import validate
 from symrep.cli.main import main
 from symrep.apps.hinf_pid.units import build_unit as build_hinf_pid_unit
 from symrep.kinds import emission_units
@@ -105,7 +106,7 @@ def test_cli_json_document(generated, capsys, tmp_path):
                      generated, table1_k="2", table1_gamma="0.28,0.14", table2_gains="3/1.2,6/2.4",
                      table2_k="2", table2_gamma="0.28").items()]])
     assert code == 0
-    document = json.loads(capsys.readouterr().out)
+    document = validate("simulate", json.loads(capsys.readouterr().out))
     assert [(r["k"], r["gamma"]) for r in document["table1"]] == [(2.0, 0.28), (2.0, 0.14)]
     row = document["table1"][1]
     assert row["predicted_ratio"] == pytest.approx(tuning.predicted_ratio_41(2, 0.28, 0.14))

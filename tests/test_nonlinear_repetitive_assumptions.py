@@ -8,6 +8,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings, strategies as st
 
+from cli_schemas import validate
 from symrep.cli.main import main
 from symrep.proofs.nonlinear_class_assumptions import check_assumptions, hurwitz, satisfied
 from symrep.algebra.interval import enclosure
@@ -42,7 +43,7 @@ def test_counter_example_violation_is_reported_with_its_witness(reports):
 
 def test_cli_exit_status_and_json(capsys):
     assert main(["assumptions", "pendulum_violating", "--json"]) == 1
-    document = json.loads(capsys.readouterr().out)
+    document = validate("assumptions", json.loads(capsys.readouterr().out))
     assert document["satisfied"] is False
     assert all(c["method"] for c in document["checks"])
 

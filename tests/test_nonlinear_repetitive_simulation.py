@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 
+from cli_schemas import validate
 from symrep.cli.main import main
 from symrep.errors import SymrepError
 from symrep.apps.nonlinear_repetitive.reproduction import simulate
@@ -55,7 +56,7 @@ def test_plots_are_png_files(result):
 
 def test_cli_json_and_parameter_validation(capsys):
     assert main(["simulate", "nonlinear-repetitive", "--json", "--no-plots", "--param", "periods=2"]) == 0
-    document = json.loads(capsys.readouterr().out)
+    document = validate("simulate", json.loads(capsys.readouterr().out))
     assert document["periods"][1]["period"] == 1 and "comparison" in document
     with pytest.raises(SymrepError, match="periods"):
         simulate(params={"periods": "1"})

@@ -1,5 +1,7 @@
 """``symrep derive MODEL``: derive a model symbolically and print the result."""
 
+from rich.text import Text
+
 from symrep.cli.output import add_budget_argument, number_text, pretty_text, print_json, stdout
 from symrep.errors import NotProvedError
 from symrep.kinds import kind_of
@@ -32,9 +34,11 @@ def run(args):
         print_json({"model": model.name, "kind": model.kind, "numeric": args.numeric,
                     "parameters": parameters, "quantities": quantities})
         return 0
-    stdout.print(f"[bold]{model.name}[/] ({model.kind}): {model.description}")
+    # Text, not markup: the description comes from the model file ("[/]" in it is no style).
+    stdout.print(Text.assemble((model.name, "bold"), f" ({model.kind}): {model.description}"),
+                 soft_wrap=True, highlight=False)
     for name, value in quantities.items():
-        stdout.print(f"\n[bold]{name}[/] =")
+        stdout.print(Text.assemble("\n", (name, "bold"), " ="), soft_wrap=True, highlight=False)
         stdout.print(pretty_text(value), soft_wrap=True, highlight=False, markup=False)
     stdout.print("\nparameters: " + ", ".join(f"{k} = {number_text(v)}" for k, v in parameters.items()),
                  soft_wrap=True, highlight=False, markup=False)

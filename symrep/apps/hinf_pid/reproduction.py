@@ -151,7 +151,7 @@ def _rows(row, label, quasi_static=True):
     if quasi_static:
         ours.append(_cell(row["quasi_static_ratio"]))
     if row["error"] is not None:
-        ours[1] = f"FAILED: {row['error'][:60]}"
+        ours[1] = f"FAILED: {row['error']}"   # whole: tables are never cut (symrep.cli.output)
     result = [ours]
     paper = row["paper"]
     if paper is not None:
@@ -225,5 +225,5 @@ def demo_rows(progress=no_progress):
     for failure in document["failures"]:
         task = failure["task"]
         rows.append((f"H-infinity PID {task['table']} k={task['k']:g} gamma={task['gamma']:g} "
-                     f"{task['kp']:g}/{task['ki']:g} failed", failure["error"][:100]))
+                     f"{task['kp']:g}/{task['ki']:g} failed", failure["error"]))
     return rows
