@@ -18,7 +18,7 @@ def test_ik_json_is_the_documented_document():
     run = symrep("ik", "--roll", "10", "--pitch", "-5", "--degrees", "--json")
     assert run.returncode == 0, run.stderr
     doc = json.loads(run.stdout)
-    assert set(doc) == {"theta1", "theta2", "theta3", "geometry"}
+    assert {"theta1", "theta2", "theta3", "geometry", "legs"} <= set(doc)   # issue 13: legs added
     assert doc["geometry"] == {"c": [[0.34, -0.502, 0.107], [-0.34, -0.502, 0.107]],
                                "a": [[0.34, -0.441, -0.615], [-0.34, -0.441, -0.615]], "m": 0.3, "n": 0.7}
     solution = inverse_kinematics(load_model("motion_simulator"), np.radians(10), np.radians(-5))

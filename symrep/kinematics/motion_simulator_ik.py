@@ -73,20 +73,32 @@ def _numeric(model):
     return legs
 
 
+def leg_margins(model, roll, pitch):
+    """Every existence condition of each leg at (roll, pitch), in checking order:
+    ``[(leg index, leg name, [(message, value, holds), ...]), ...]``; ``value`` is the condition's
+    margin expression (>= 0 or > 0 when strict; NaN past a failed condition)."""
+    result = []
+    with np.errstate(all="ignore"):
+        for leg, _, checks in _numeric(model):
+            rows = []
+            for fn, strict, message in checks:
+                value = float(fn(float(roll), float(pitch)))
+                holds = value > 0 if strict else value >= 0       # NaN fails as well
+                rows.append((f"leg {leg.index} ({leg.name}): {message}", value, bool(holds)))
+            result.append((leg.index, leg.name, rows))
+    return result
+
+
 def leg_failures(model, roll, pitch):
     """Per-leg reasons why (roll, pitch) has no IK: ``[(leg index, message, value)]`` (empty: ok).
 
     Only the first failing condition of each leg is reported (the later ones are meaningless then).
     """
     failures = []
-    with np.errstate(all="ignore"):
-        for leg, _, checks in _numeric(model):
-            for fn, strict, message in checks:
-                value = float(fn(float(roll), float(pitch)))
-                ok = value > 0 if strict else value >= 0
-                if not ok:  # NaN fails as well
-                    failures.append((leg.index, f"leg {leg.index} ({leg.name}): {message}", value))
-                    break
+    for index, _, rows in leg_margins(model, roll, pitch):
+        failed = [(message, value) for message, value, holds in rows if not holds]
+        if failed:
+            failures.append((index, *failed[0]))
     return failures
 
 
