@@ -15,6 +15,7 @@ result is "proved" only when every leaf passes, else "undecided" with the box th
 floats as their binary value; every operation rounds outwards.
 """
 
+import time
 from dataclasses import dataclass
 
 import mpmath
@@ -30,12 +31,24 @@ _NAMESPACE = {"sin": iv.sin, "cos": iv.cos, "sqrt": iv.sqrt, "atan2": None,
 class BoxResult:
     """``proved`` when every leaf box passed; ``boxes`` examined; ``worst``: the smallest lower
     bound seen on a passing leaf (positivity) or the largest ||I - C [M]|| (regularity);
-    ``failed_box`` when undecided."""
+    ``failed_box`` when undecided: the box at which the ``max_boxes`` limit was reached.
+    ``certified``: leaf boxes that passed; ``open``: boxes left unresolved when the search stopped
+    (0 when proved); ``depth``: the deepest bisection level reached (0: the whole box)."""
 
     proved: bool
     boxes: int
     worst: float
     failed_box: tuple = None
+    certified: int = 0
+    open: int = 0
+    depth: int = 0
+    stopped_by: str = ""
+
+    def undecided_reason(self, test):
+        """One sentence for an undecided result: how far the bisection got with ``test``."""
+        return (f"{test} not passed on {self.open} of {self.open + self.certified} boxes (the others "
+                f"certified) when {self.stopped_by} was reached after {self.boxes - 1} boxes, bisection depth "
+                f"{self.depth}; first open box {self.failed_box}")
 
 
 def interval_function(symbols, expressions):
@@ -92,7 +105,7 @@ def _intervals(box):
     return [iv.mpf([lo, hi]) for lo, hi in box]
 
 
-def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000):
+def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000, max_seconds=None):
     """Prove ``e > 0`` (``>= 0`` unless strict) on ``box`` for every expression.
 
     Parameters
@@ -101,25 +114,46 @@ def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000):
     expressions : sequence of sympy.Expr
     box : sequence of (low, high)
         One interval per symbol (floats; taken as exact binary values).
+    max_boxes, max_seconds : int, float or None
+        Limits of the search (boxes examined, wall time); past one the result is undecided.
     """
     fn = Enclosure(symbols, expressions)
-    scale = [max(hi - lo, 1e-300) for lo, hi in box]
-    stack, boxes, worst = [tuple(box)], 0, float("inf")
-    while stack:
-        current = stack.pop()
-        boxes += 1
-        if boxes > max_boxes:
-            return BoxResult(False, boxes, worst, current)
+
+    def test(current):
         values = fn(current)
         if values is None:
-            stack.extend(_split(current, scale))
-            continue
+            return None
         lows = [float(mpmath.mpf(v.a)) for v in values]
         if all((lo > 0) if strict else (lo >= 0) for lo in lows):
-            worst = min(worst, min(lows))
+            return min(lows)
+        return None
+
+    return _bisect(box, test, max_boxes, min, float("inf"), max_seconds)
+
+
+def _bisect(box, test, max_boxes, combine, start, max_seconds=None):
+    """Depth-first bisection of ``box``: ``test(sub_box)`` returns a figure when the sub-box
+    passes (combined into ``worst`` by ``combine``), None to split it (widest scaled side).
+    Stops undecided past ``max_boxes`` boxes or ``max_seconds`` of wall time."""
+    scale = [max(hi - lo, 1e-300) for lo, hi in box]
+    stack, boxes, worst, certified, depth = [(tuple(box), 0)], 0, start, 0, 0
+    deadline = None if max_seconds is None else time.monotonic() + max_seconds
+    while stack:
+        current, level = stack.pop()
+        depth = max(depth, level)
+        boxes += 1
+        limit = (f"the limit of {max_boxes} boxes" if boxes > max_boxes else
+                 f"the time limit of {max_seconds:g} s" if deadline is not None and time.monotonic() > deadline
+                 else "")
+        if limit:
+            return BoxResult(False, boxes, worst, current, certified, len(stack) + 1, depth, limit)
+        figure = test(current)
+        if figure is None:
+            stack.extend((half, level + 1) for half in _split(current, scale))
             continue
-        stack.extend(_split(current, scale))
-    return BoxResult(True, boxes, worst)
+        worst = combine(worst, figure)
+        certified += 1
+    return BoxResult(True, boxes, worst, None, certified, 0, depth)
 
 
 _UNIT = 2.0**-53
@@ -144,33 +178,25 @@ def _residual_norm(C, values, n):
     return float(np.max(bound.sum(axis=1)) * (1 + 1e-12))
 
 
-def certify_regular(symbols, matrix, box, max_boxes=4000):
-    """Prove the square ``matrix`` (sympy) non-singular at every point of ``box``."""
+def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None):
+    """Prove the square ``matrix`` (sympy) non-singular at every point of ``box`` (limits as in
+    :func:`certify_positive`)."""
     n = matrix.shape[0]
     # Natural extension only: for the Jacobians of the shipped models the mean-value form costs
     # more per box than it saves in boxes.
     fn = Enclosure(symbols, list(matrix), mean_value=False)
     midpoint = sp.lambdify(list(symbols), matrix, "numpy")
-    scale = [max(hi - lo, 1e-300) for lo, hi in box]
-    stack, boxes, worst = [tuple(box)], 0, 0.0
-    while stack:
-        current = stack.pop()
-        boxes += 1
-        if boxes > max_boxes:
-            return BoxResult(False, boxes, worst, current)
+
+    def test(current):
         center = [(lo + hi) / 2 for lo, hi in current]
         try:
             C = np.linalg.inv(np.array(midpoint(*center), dtype=float))
         except np.linalg.LinAlgError:
-            stack.extend(_split(current, scale))
-            continue
+            return None
         values = fn(current)
         if values is None:
-            stack.extend(_split(current, scale))
-            continue
+            return None
         norm = _residual_norm(C, values, n)
-        if norm < 1:
-            worst = max(worst, norm)
-            continue
-        stack.extend(_split(current, scale))
-    return BoxResult(True, boxes, worst)
+        return norm if norm < 1 else None
+
+    return _bisect(box, test, max_boxes, max, 0.0, max_seconds)

@@ -26,10 +26,9 @@ from symrep.proofs.obligation import Obligation, Verdict
 from symrep.proofs.radicals import zero_with_radicals
 
 MAX_BOXES = 6000
-
-
-class Undecided(RuntimeError):
-    """The check could not decide (reported as status ``error`` with the reason)."""
+# s of wall time per interval search: below symrep check's default budget (600 s), so that a
+# search that cannot finish reports how far it got (open and certified boxes) as its reason
+MAX_SECONDS = 500.0
 
 
 def check_prismatic_ik():
@@ -70,10 +69,8 @@ def _ik_substituted_A(model):
             replace[sp.cos(leg.q)] = g.cos_theta.xreplace(binding) / rho2
             replace[sp.sin(leg.q)] = g.sin_theta.xreplace(binding) / rho2
     A = sim.A.xreplace(replace)
-    left = {s for s in A.free_symbols if s in set(sim.q)}
-    if left:
-        raise Undecided(f"A still depends on {sorted(map(str, left))} after substituting the IK")
-    return sim, A
+    left = sorted(str(s) for s in A.free_symbols if s in set(sim.q))
+    return sim, A, left
 
 
 def _box(model):
@@ -89,21 +86,26 @@ def check_box_reachable(model):
             if status == "SYMREP_ERR_DOMAIN" or strict:
                 expressions.append(expr)
                 names.append(message)
-    result = certify_positive(list(sim.pose), expressions, _box(model), strict=True, max_boxes=MAX_BOXES)
+    result = certify_positive(list(sim.pose), expressions, _box(model), strict=True, max_boxes=MAX_BOXES,
+                              max_seconds=MAX_SECONDS)
     if not result.proved:
-        raise Undecided(f"intervals did not certify every condition after {result.boxes} boxes "
-                        f"(first undecided box {result.failed_box})")
+        # an enclosure that does not pass proves nothing either way: undecided, never refuted
+        return Verdict(False, "?", "intervals did not certify every condition: " + result.undecided_reason(
+            "interval lower bound of every condition > 0"), decided=False)
     return Verdict(True, "0", f"{len(expressions)} conditions > 0 on {result.boxes} boxes; smallest lower bound "
                    f"{result.worst:.3g}")
 
 
 def check_closure_regular(model):
     """det A(pose, q(pose)) != 0 over the declared box (intervals, strong regularity)."""
-    sim, A = _ik_substituted_A(model)
-    result = certify_regular(list(sim.pose), A, _box(model), max_boxes=MAX_BOXES)
+    sim, A, left = _ik_substituted_A(model)
+    if left:
+        return Verdict(False, "?", f"A still depends on {left} after substituting the IK", decided=False)
+    result = certify_regular(list(sim.pose), A, _box(model), max_boxes=MAX_BOXES, max_seconds=MAX_SECONDS)
     if not result.proved:
-        raise Undecided(f"intervals did not certify regularity after {result.boxes} boxes "
-                        f"(first undecided box {result.failed_box})")
+        # an enclosure of A that contains singular matrices proves nothing either way: undecided
+        return Verdict(False, "?", "intervals did not certify det A != 0: " + result.undecided_reason(
+            "strong regularity ||I - C [A]||_inf < 1 (C: inverse of A at the box centre)"), decided=False)
     return Verdict(True, "0", f"||I - C [A]||_inf <= {result.worst:.4f} < 1 on each of {result.boxes} boxes")
 
 
