@@ -54,6 +54,16 @@ int main(void)
         }
     }
     printf("ik_ns %.3f\n", 1e9 * (now() - start) / ((double)REPEATS * SAMPLES));
+    /* floor of the IK: the sin and cos of its three angles alone, same poses, same loop */
+    start = now();
+    for (r = 0; r < REPEATS; ++r) {
+        for (k = 0; k < SAMPLES; ++k) {
+            for (i = 3; i < 6; ++i) {
+                sink += sin(poses[k][i]) + cos(poses[k][i]);
+            }
+        }
+    }
+    printf("trig_ns %.3f\n", 1e9 * (now() - start) / ((double)REPEATS * SAMPLES));
     start = now();
     for (r = 0; r < REPEATS; ++r) {
         for (k = 1; k < SAMPLES; ++k) {
