@@ -69,7 +69,7 @@ def test_an_interval_check_that_cannot_decide_is_undecided_with_the_reason(monke
     result = discharge(obligation)
     assert result.status == UNDECIDED and result.residual == "?"
     # 1 box examined, not passed: split in two, both still open
-    assert "did not certify det A != 0" in result.detail and "not passed on 2 of 2 boxes" in result.detail
+    assert "did not certify det A != 0" in result.detail and "2 of 2 boxes still open" in result.detail
     assert "bisection depth 1" in result.detail and "first open box" in result.detail
     verdict = check_closure_regular(load_model("hong_simulator"))
     assert not verdict.decided and not verdict.holds
@@ -106,4 +106,4 @@ def test_an_interval_search_stopped_by_its_time_limit_is_undecided():
     # x > 0 fails on every box touching 0, so the search never ends by itself
     result = certify_positive([x], [x], [(0.0, 1.0)], max_boxes=10**9, max_seconds=0.5)
     assert not result.proved and result.stopped_by == "the time limit of 0.5 s"
-    assert "when the time limit of 0.5 s was reached" in result.undecided_reason("lower bound > 0")
+    assert "stopped at the time limit of 0.5 s" in result.undecided_reason("lower bound > 0")

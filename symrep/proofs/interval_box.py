@@ -46,9 +46,9 @@ class BoxResult:
 
     def undecided_reason(self, test):
         """One sentence for an undecided result: how far the bisection got with ``test``."""
-        return (f"{test} not passed on {self.open} of {self.open + self.certified} boxes (the others "
-                f"certified) when {self.stopped_by} was reached after {self.boxes - 1} boxes, bisection depth "
-                f"{self.depth}; first open box {self.failed_box}")
+        return (f"{test}: {self.open} of {self.open + self.certified} boxes still open (the others certified) "
+                f"when the search stopped at {self.stopped_by}, bisection depth {self.depth}; first open box "
+                f"{self.failed_box}")
 
 
 def interval_function(symbols, expressions):
