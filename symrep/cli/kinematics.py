@@ -13,7 +13,7 @@ motion_simulator kind). An unreachable pose or a forward kinematics that does no
 import math
 from pathlib import Path
 
-from symrep.cli.output import print_json, progress_bar, stderr, stdout
+from symrep.cli.output import print_json, progress_bar, stderr, stdout, with_document
 from symrep.errors import ModelError, SymrepError
 from symrep.models import load_model
 
@@ -168,12 +168,11 @@ def _motion_simulator_ik(args, model, roll, pitch):
 
     failures = leg_failures(model, roll, pitch)
     if failures:
-        if args.json:
-            print_json({"model": model.name, "pose": _full_pose(roll, pitch), "reachable": False,
-                        "legs": _motion_simulator_legs(model, roll, pitch, [math.nan] * len(model.legs)),
-                        "unreachable": [{"leg": model.legs[i - 1].name, "condition": message,
-                                         "margin": json_number(value)} for i, message, value in failures]})
-        inverse_kinematics(model, roll, pitch)   # raises the DomainError naming each leg (exit 3)
+        document = {"model": model.name, "pose": _full_pose(roll, pitch), "reachable": False,
+                    "legs": _motion_simulator_legs(model, roll, pitch, [math.nan] * len(model.legs)),
+                    "unreachable": [{"leg": model.legs[i - 1].name, "condition": message,
+                                     "margin": json_number(value)} for i, message, value in failures]}
+        with_document(document, inverse_kinematics, model, roll, pitch)   # the DomainError naming each leg (exit 3)
     solution = inverse_kinematics(model, roll, pitch)
     if args.json:
         print_json({"theta1": solution.theta1.tolist(), "theta2": solution.theta2.tolist(),

@@ -94,12 +94,14 @@ class _Failure:
     def __init__(self, argv):
         self.json = "--json" in argv   # until the arguments are parsed
 
-    def __call__(self, problems, code):
+    def __call__(self, problems, code, document=None):
+        """``document``: the verb's partial result (e.g. an unreachable pose's legs), printed as one
+        JSON document together with the error object."""
         for line in problems:
             # One line per problem: a newline inside a message would look like a second problem.
             print("symrep: error: " + " ".join(str(line).split()), file=sys.stderr)
         if self.json:
-            print_json(error_document(problems, code))
+            print_json({**(document or {}), **error_document(problems, code)})
         return code
 
 
@@ -144,7 +146,7 @@ def main(argv=None):
     except NotProvedError as exc:
         return fail(error_problems(exc), EXIT_NOT_PROVED)
     except DomainError as exc:
-        return fail(error_problems(exc), EXIT_DOMAIN)
+        return fail(error_problems(exc), EXIT_DOMAIN, getattr(exc, "document", None))
     except SymrepError as exc:
         return fail(error_problems(exc), EXIT_USAGE)
     except OSError as exc:

@@ -30,6 +30,8 @@ from sympy.printing.pretty.pretty import PrettyPrinter
 from sympy.printing.pretty.stringpict import prettyForm
 from sympy.printing.str import StrPrinter
 
+from symrep.errors import DomainError
+
 stderr = Console(stderr=True)
 stdout = Console()
 
@@ -141,6 +143,16 @@ def json_text(document):
 def print_json(document):
     """Write ``document`` (through :func:`json_value`) as indented JSON to stdout."""
     sys.stdout.write(json_text(document) + "\n")
+
+
+def with_document(document, function, *args):
+    """``function(*args)``; a :class:`~symrep.errors.DomainError` it raises carries ``document`` (the
+    verb's partial result), which ``--json`` prints in one document with the error object."""
+    try:
+        return function(*args)
+    except DomainError as exc:
+        exc.document = document
+        raise
 
 
 def error_document(problems, exit_code):

@@ -9,7 +9,7 @@ this module only formats them.
 import math
 
 from symrep.cli.kinematics import json_number, points_option, range_option
-from symrep.cli.output import print_json, stdout
+from symrep.cli.output import print_json, stdout, with_document
 from symrep.errors import DomainError, SymrepError
 from symrep.models.platform_mechanism import ANGLES
 
@@ -33,15 +33,14 @@ def run_platform_ik(args, model, pose):
     from symrep.kinematics.platform_ik import ik, inverse_kinematics
 
     result = ik(model, pose)
-    if args.json:
-        document = {"model": model.name, "pose": result.pose, "reachable": result.reachable,
-                    "legs": [_leg_json(leg) for leg in result.legs]}
-        if not result.reachable:
-            document["unreachable"] = [{"leg": leg.name, "condition": leg.condition, "margin": json_number(leg.margin)}
-                                       for leg in result.legs if not leg.reachable]
-        print_json(document)
+    document = {"model": model.name, "pose": result.pose, "reachable": result.reachable,
+                "legs": [_leg_json(leg) for leg in result.legs]}
     if not result.reachable:
-        inverse_kinematics(model, pose)      # raises the DomainError naming each leg (exit 3)
+        document["unreachable"] = [{"leg": leg.name, "condition": leg.condition, "margin": json_number(leg.margin)}
+                                   for leg in result.legs if not leg.reachable]
+        with_document(document, inverse_kinematics, model, pose)   # the DomainError naming each leg (exit 3)
+    if args.json:
+        print_json(document)
     if not args.json:
         for leg in result.legs:
             stdout.print(f"{leg.name} ({leg.type}): {_show(leg.value, leg.unit, args.degrees)} "
