@@ -2,29 +2,60 @@
 // serial chain read from a parameter file written by bench/bench_serial_robots.py:
 //   line 1: nq gx gy gz
 //   then per joint: prismatic(0/1) R00..R22 px py pz ax ay az mass cx cy cz I00..I22 armature
-// Header-only build (-O3 -march=native -DNDEBUG). Prints {"name": ..., "ns_per_call": ...} lines.
+// Header-only build (-O3 -march=native -DNDEBUG -ffp-contract=fast). Joints along +x, +y or +z
+// get pinocchio's specialised RX / RY / RZ / PX / PY / PZ models, as pinocchio's URDF parser
+// chooses them; other axes the Unaligned ones. Times are per-thread CPU time (a loaded machine
+// preempts the loop; wall time would count that). Prints {"name": ..., "ns_per_call": ...} lines.
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 
-#include <chrono>
+#include <time.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <random>
+#include <string>
 #include <vector>
+
+static double cpu_ns()
+{
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e9 + double(ts.tv_nsec);
+}
+
+// pinocchio's specialised joint for a unit axis (index 0, 1, 2 for +x, +y, +z), else -1.
+static int unit_axis(const Eigen::Vector3d &axis)
+{
+    for (int k = 0; k < 3; ++k)
+        if (axis == Eigen::Vector3d::Unit(k)) return k;
+    return -1;
+}
+
+template <class RX, class RY, class RZ, class Unaligned>
+static pinocchio::JointIndex add_joint(pinocchio::Model &model, pinocchio::JointIndex parent, const Eigen::Vector3d &axis,
+                                       const pinocchio::SE3 &placement, const std::string &name)
+{
+    switch (unit_axis(axis)) {
+    case 0: return model.addJoint(parent, RX(), placement, name);
+    case 1: return model.addJoint(parent, RY(), placement, name);
+    case 2: return model.addJoint(parent, RZ(), placement, name);
+    default: return model.addJoint(parent, Unaligned(axis), placement, name);
+    }
+}
 
 static double best_of(long calls, const std::function<double(int)> &call)
 {
     double best = 1e300, sink = 0.0;
     for (int round = 0; round < 5; ++round) {
-        auto t0 = std::chrono::steady_clock::now();
+        const double t0 = cpu_ns();
         for (long k = 0; k < calls; ++k) sink += call(int(k & 1023));
-        auto t1 = std::chrono::steady_clock::now();
-        const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() / double(calls);
+        const double ns = (cpu_ns() - t0) / double(calls);
         if (ns < best) best = ns;
     }
     std::fprintf(stderr, "checksum %g\n", sink);
@@ -50,10 +81,13 @@ int main(int argc, char **argv)
         for (int r = 0; r < 3; ++r) for (int c = 0; c < 3; ++c) in >> inertia(r, c);
         in >> armature[j];
         const pinocchio::SE3 placement(R, p);
+        const std::string name = "j" + std::to_string(j);
         if (prismatic)
-            parent = model.addJoint(parent, pinocchio::JointModelPrismaticUnaligned(axis), placement, "j" + std::to_string(j));
+            parent = add_joint<pinocchio::JointModelPX, pinocchio::JointModelPY, pinocchio::JointModelPZ,
+                               pinocchio::JointModelPrismaticUnaligned>(model, parent, axis, placement, name);
         else
-            parent = model.addJoint(parent, pinocchio::JointModelRevoluteUnaligned(axis), placement, "j" + std::to_string(j));
+            parent = add_joint<pinocchio::JointModelRX, pinocchio::JointModelRY, pinocchio::JointModelRZ,
+                               pinocchio::JointModelRevoluteUnaligned>(model, parent, axis, placement, name);
         model.appendBodyToJoint(parent, pinocchio::Inertia(mass, com, inertia), pinocchio::SE3::Identity());
     }
     for (int j = 0; j < nq; ++j) model.armature[j] = armature[j];

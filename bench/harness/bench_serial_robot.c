@@ -1,5 +1,7 @@
 /* Native timing of one robot's generated functions (symrep), compiled with -DROBOT=<name>
  * -DNQ=<joints> against generated c/<name>.c. Driven by bench/bench_serial_robots.py.
+ * Times are per-thread CPU time, as in bench_pinocchio_robot.cpp (a loaded machine preempts the
+ * loop; wall time would count that).
  * Prints one JSON object per function: {"name": ..., "ns_per_call": ...}. */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
@@ -20,7 +22,7 @@
 static double now_ns(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
 }
 
