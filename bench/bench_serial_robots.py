@@ -22,6 +22,12 @@ preemption), ``-ffp-contract=fast`` on both sides (g++ contracts to FMA by defau
 gcc in -std=c99 mode does not), pinocchio's specialised RX/RY/RZ joints for unit axes as its URDF
 parser builds them.
 
+Measured 2026-12-21 on the shared 2-core machine (load average 6.1 at the start, 1.9 at the end),
+ratio to pinocchio, symrep / ADAM: Panda inverse dynamics 0.38 / 0.60, M 0.61 / 0.79,
+C v + g 0.31 / 0.25, forward dynamics 0.25 / 0.38, d tau/d(q, v) 0.44 / 0.77; UR5 0.19 / 0.35,
+0.25 / 0.41, 0.19 / 0.23, 0.13 / 0.32, 0.17 / 0.42; PUMA 560 (symrep) 0.26, 0.43, 0.25, 0.18, 0.18.
+Issue 11's speed targets: only the Panda's d tau/d(q, v) (<= 0.45) met in that run.
+
 Run: ``python bench/bench_serial_robots.py [--calls N]``. Writes out/bench/serial_robots.json and
 out/bench/serial_robots.png; prints derive + emit CPU seconds and peak memory per robot.
 """
