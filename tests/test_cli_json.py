@@ -65,6 +65,10 @@ def test_simulate_json_is_valid(capsys, tmp_path):
                               "--param", "periods=3", "--param", "substeps=4", "--param", "sil=0",
                               "--param", "halving_check=0")
     assert code == 0 and len(valid("simulate", document)["cases"]) == 4
+    # the friction-free plant's exact fixed-gain envelope shrinks by Theorem 2's 1 - k_r = 0.7 a
+    # period (0.02: the plant is nonlinear), also in a run as short as 3 periods
+    ratios = document["friction_free"]["exact_fixed_envelope_ratio"]
+    assert len(ratios) == 2 and all(abs(r - 0.7) < 0.02 for r in ratios), ratios
 
 
 @pytest.mark.parametrize("argv, verb, exit_code, field", [

@@ -259,11 +259,7 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_pro
             numpy_seconds = (time.perf_counter() - start) * periods / numpy_periods
         halving = None
         if p["halving_check"]:
-            fine = run_native("perturbed", "fixed", periods, 2 * substeps, generated_dir, variant)
-            coarse = envelope(results[("perturbed", "fixed")]["e_fine"], substeps)
-            halved = envelope(fine["e_fine"], 2 * substeps)
-            halving = {"case": "perturbed/fixed", "substeps": [substeps, 2 * substeps],
-                       "max_relative_envelope_change": float(np.max(np.abs(halved - coarse) / halved))}
+            halving = step_halving(results, periods, substeps, generated_dir, variant)
             advance("step halving")
         friction_free = (run_friction_free(periods, p["friction_free_substeps"], variant, p["halving_check"],
                                            out_dir, advance) if p["friction_free"] else None)
@@ -286,6 +282,16 @@ def simulate(out_dir=None, params=None, generated_dir=GENERATED, progress=no_pro
     return document
 
 
+def step_halving(results, periods, substeps, generated_dir, gf_perturbed):
+    """The perturbed/fixed case rerun at half the RK4 step: the largest relative change of its
+    per-period error envelope (the integration-error check of every run)."""
+    fine = run_native("perturbed", "fixed", periods, 2 * substeps, generated_dir, gf_perturbed)
+    coarse = envelope(results[("perturbed", "fixed")]["e_fine"], substeps)
+    halved = envelope(fine["e_fine"], 2 * substeps)
+    return {"case": "perturbed/fixed", "substeps": [substeps, 2 * substeps],
+            "max_relative_envelope_change": float(np.max(np.abs(halved - coarse) / halved))}
+
+
 def run_friction_free(periods, substeps, gf_perturbed, halving_check, out_dir, advance):
     """The four cases on the friction-free SCARA: its loop emitted and built into
     ``out_dir/friction-free-plant`` (a temporary folder without ``out_dir``), run like the main ones."""
@@ -305,17 +311,17 @@ def run_friction_free(periods, substeps, gf_perturbed, halving_check, out_dir, a
             advance(f"friction-free C {gf}/{tuning}")
         halving = None
         if halving_check:
-            fine = run_native("perturbed", "fixed", periods, 2 * substeps, folder, gf_perturbed)
-            coarse = envelope(results[("perturbed", "fixed")]["e_fine"], substeps)
-            halved = envelope(fine["e_fine"], 2 * substeps)
-            halving = {"case": "perturbed/fixed", "substeps": [substeps, 2 * substeps],
-                       "max_relative_envelope_change": float(np.max(np.abs(halved - coarse) / halved))}
+            halving = step_halving(results, periods, substeps, folder, gf_perturbed)
             advance("friction-free step halving")
         decay = envelope(results[("exact", "fixed")]["e_fine"], substeps)
+        # period-to-period ratios from the second period on (the repetitive update acts from
+        # there), at most six of them; equal-length slices also for runs shorter than 8 periods
+        later = decay[2:8]
+        ratio = later / decay[1:1 + len(later)]
     return {"model": FRICTION_FREE.relative_to(FRICTION_FREE.parents[4]).as_posix(), "substeps": substeps,
             "cases": cases, "step_halving": halving, "expected_shape": expected_shape(cases),
             # Theorem 2's linear analysis: the exact fixed-gain envelope shrinks by (1 - k_r) a period
-            "exact_fixed_envelope_ratio": [float(x) for x in np.median(decay[2:8] / decay[1:7], axis=0)]}
+            "exact_fixed_envelope_ratio": [float(x) for x in np.median(ratio, axis=0)]}
 
 
 def expected_shape(cases):
