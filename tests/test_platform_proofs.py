@@ -96,7 +96,7 @@ def test_rotary_hexapod_regularity_is_reported_undecided_by_symrep_check(monkeyp
 
     monkeypatch.setattr(module, "MAX_BOXES", 20)
     code = main(["check", "--model", "rotary_hexapod_6rss", "--name", "closure_regular_on_box", "--json"])
-    (record,) = json.loads(capsys.readouterr().out)
+    (record,) = json.loads(capsys.readouterr().out)["results"]
     assert code == EXIT_NOT_PROVED and record["status"] == UNDECIDED, record
     assert "did not certify det A != 0" in record["detail"] and "bisection depth" in record["detail"]
 
