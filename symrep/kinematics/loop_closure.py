@@ -10,6 +10,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from symrep.kinematics.closure_jacobians import ClosureJacobians
 from symrep.mechanics.parameters import ParameterTable
 from symrep.mechanics.rotations import rotation_x, rotation_y, axis_angle
 
@@ -63,7 +64,7 @@ class SymbolicLeg:
 
 
 @dataclass
-class SymbolicMotionSimulator:
+class SymbolicMotionSimulator(ClosureJacobians):
     """Pose (psi, phi), actuated angles (theta_11, theta_12), geometry symbols and loop closure."""
 
     name: str
@@ -74,21 +75,6 @@ class SymbolicMotionSimulator:
     R: sp.Matrix
     legs: list
     parameters: ParameterTable
-
-    @property
-    def closure(self):
-        """f(pose, q) = 0, one row per leg."""
-        return sp.Matrix([leg.closure for leg in self.legs])
-
-    @property
-    def A(self):
-        """df/dpose (2x2): the forward-kinematic (parallel) singularity is det A = 0."""
-        return self.closure.jacobian(self.pose)
-
-    @property
-    def B(self):
-        """df/dq (2x2, diagonal): the inverse-kinematic (leg) singularity is det B = 0."""
-        return self.closure.jacobian(self.q)
 
 
 def pose_symbols():

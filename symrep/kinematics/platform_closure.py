@@ -12,6 +12,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from symrep.kinematics.closure_jacobians import ClosureJacobians
 from symrep.kinematics.leg_types import centered_atan2, prismatic_leg, rotary_leg
 from symrep.mechanics.rotations import axis_angle, rotation_x, rotation_y
 from symrep.models.platform_mechanism import ANGLES, POSE_COORDINATES
@@ -67,7 +68,7 @@ class SymbolicPlatformLeg:
 
 
 @dataclass
-class SymbolicPlatform:
+class SymbolicPlatform(ClosureJacobians):
     """Free pose symbols, actuator symbols, R, p and the instantiated legs of a model."""
 
     name: str
@@ -76,21 +77,6 @@ class SymbolicPlatform:
     R: sp.Matrix
     p: sp.Matrix
     legs: list
-
-    @property
-    def closure(self):
-        """f(pose, q), one row per leg (m^2)."""
-        return sp.Matrix([leg.closure for leg in self.legs])
-
-    @property
-    def A(self):
-        """df/dpose (n x n)."""
-        return self.closure.jacobian(self.pose)
-
-    @property
-    def B(self):
-        """df/dq (n x n, diagonal)."""
-        return self.closure.jacobian(self.q)
 
 
 def pose_symbol(coordinate):
