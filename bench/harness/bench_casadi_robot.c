@@ -1,11 +1,8 @@
 /* Native timing of a peer's CasADi-generated functions for one robot (ADAM's, exported by
  * bench/adam_export.py), compiled with -DROBOT=<name> -DNQ=<joints> -DPEER_HEADER=<header> against
- * the generated C. Same states, loop and per-thread CPU clock as bench_serial_robot.c.
+ * the generated C. Clock, states and loop: bench_timing.h, as in bench_serial_robot.c.
  * Prints one JSON object per function: {"name": ..., "ns_per_call": ...}. */
-#define _POSIX_C_SOURCE 199309L
-#include <stdio.h>
-#include <stdlib.h>
-#include <time.h>
+#include "bench_timing.h"
 
 #define STR2(x) #x
 #define STR(x) STR2(x)
@@ -14,18 +11,9 @@
 #define FN(suffix) CAT(ROBOT, suffix)
 #include STR(PEER_HEADER)
 
-#define STATES 1024
-#define ROUNDS 5
 #define WORK 200000
 
-static double now_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
-static double q[STATES][NQ], v[STATES][NQ], a[STATES][NQ];
+static double q[BENCH_STATES][NQ], v[BENCH_STATES][NQ], a[BENCH_STATES][NQ];
 static double out1[NQ * NQ], out2[NQ * NQ];
 static double w[WORK];
 static casadi_int iw[WORK];
@@ -42,43 +30,27 @@ static void check_work(int (*work)(casadi_int *, casadi_int *, casadi_int *, cas
     }
 }
 
-#define TIME(label, fn, nargs, nres, ...)                                   \
+#define TIME(label, fn, ...)                                               \
     do {                                                                    \
-        double best = 1e300;                                                \
-        int r;                                                              \
+        double best;                                                        \
         check_work(FN(CAT(fn, _work)));                                     \
-        for (r = 0; r < ROUNDS; ++r) {                                      \
-            long k;                                                         \
-            double t0 = now_ns(), t1;                                       \
-            for (k = 0; k < calls; ++k) {                                   \
-                const int s = (int)(k & (STATES - 1));                      \
-                const double *arg[8] = {__VA_ARGS__};                       \
-                double *res[8] = {out1, out2};                              \
-                sink += (double)FN(fn)(arg, res, iw, w, 0) + out1[0];       \
-            }                                                               \
-            t1 = now_ns();                                                  \
-            if ((t1 - t0) / calls < best) best = (t1 - t0) / calls;         \
-        }                                                                   \
-        printf("{\"name\": \"%s\", \"ns_per_call\": %.3f}\n", label, best); \
+        BENCH_BEST_NS(best, calls, {                                        \
+            const double *arg[8] = {__VA_ARGS__};                           \
+            double *res[8] = {out1, out2};                                  \
+            sink += (double)FN(fn)(arg, res, iw, w, 0) + out1[0];           \
+        });                                                                 \
+        bench_report(label, best);                                          \
     } while (0)
 
 int main(int argc, char **argv)
 {
     long calls = argc > 1 ? atol(argv[1]) : 200000L;
-    int i, j;
-    srand(1);
-    for (i = 0; i < STATES; ++i) {
-        for (j = 0; j < NQ; ++j) {
-            q[i][j] = 6.0 * rand() / RAND_MAX - 3.0;
-            v[i][j] = 8.0 * rand() / RAND_MAX - 4.0;
-            a[i][j] = 40.0 * rand() / RAND_MAX - 20.0;
-        }
-    }
-    TIME("inverse_dynamics", _inverse_dynamics, 3, 1, q[s], v[s], a[s]);
-    TIME("mass_matrix", _mass_matrix, 1, 1, q[s]);
-    TIME("bias", _bias, 2, 1, q[s], v[s]);
-    TIME("forward_dynamics", _forward_dynamics, 3, 1, q[s], v[s], a[s]);
-    TIME("inverse_dynamics_derivatives", _inverse_dynamics_derivatives, 3, 2, q[s], v[s], a[s]);
+    bench_fill_states(&q[0][0], &v[0][0], &a[0][0], BENCH_STATES, NQ);
+    TIME("inverse_dynamics", _inverse_dynamics, q[s], v[s], a[s]);
+    TIME("mass_matrix", _mass_matrix, q[s]);
+    TIME("bias", _bias, q[s], v[s]);
+    TIME("forward_dynamics", _forward_dynamics, q[s], v[s], a[s]);
+    TIME("inverse_dynamics_derivatives", _inverse_dynamics_derivatives, q[s], v[s], a[s]);
     fprintf(stderr, "checksum %g\n", sink);
     return 0;
 }

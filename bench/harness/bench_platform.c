@@ -5,23 +5,15 @@
  * sample starts from the previous sample's pose (warm start), as in a control loop.
  * Prints "name value" lines.
  */
-#define _POSIX_C_SOURCE 199309L
+#include "bench_timing.h" /* clock: per-thread CPU time, robust to a loaded machine */
+
 #include <math.h>
-#include <stdio.h>
-#include <time.h>
 
 #include "stewart_6ups.h"
 #include "stewart_6ups_solve.h"
 
 #define SAMPLES 4000
 #define REPEATS 50
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);  /* CPU time: robust to a loaded machine */
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void trajectory(int k, double *pose)
 {
@@ -46,16 +38,16 @@ int main(void)
             ++failures;
         }
     }
-    start = now();
+    start = bench_now_ns();
     for (r = 0; r < REPEATS; ++r) {
         for (k = 0; k < SAMPLES; ++k) {
             failures += stewart_6ups_inverse_kinematics(poses[k], out) != SYMREP_OK;
             sink += out[0];
         }
     }
-    printf("ik_ns %.3f\n", 1e9 * (now() - start) / ((double)REPEATS * SAMPLES));
+    printf("ik_ns %.3f\n", (bench_now_ns() - start) / ((double)REPEATS * SAMPLES));
     /* floor of the IK: the sin and cos of its three angles alone, same poses, same loop */
-    start = now();
+    start = bench_now_ns();
     for (r = 0; r < REPEATS; ++r) {
         for (k = 0; k < SAMPLES; ++k) {
             for (i = 3; i < 6; ++i) {
@@ -63,15 +55,15 @@ int main(void)
             }
         }
     }
-    printf("trig_ns %.3f\n", 1e9 * (now() - start) / ((double)REPEATS * SAMPLES));
-    start = now();
+    printf("trig_ns %.3f\n", (bench_now_ns() - start) / ((double)REPEATS * SAMPLES));
+    start = bench_now_ns();
     for (r = 0; r < REPEATS; ++r) {
         for (k = 1; k < SAMPLES; ++k) {
             failures += stewart_6ups_forward_kinematics(lengths[k], poses[k - 1], out, info) != SYMREP_OK;
             sink += out[0];
         }
     }
-    printf("fk_warm_ns %.3f\n", 1e9 * (now() - start) / ((double)REPEATS * (SAMPLES - 1)));
+    printf("fk_warm_ns %.3f\n", (bench_now_ns() - start) / ((double)REPEATS * (SAMPLES - 1)));
     for (k = 1; k < SAMPLES; ++k) {
         stewart_6ups_forward_kinematics(lengths[k], poses[k - 1], out, info);
         iterations += info[0];
