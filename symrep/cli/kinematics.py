@@ -295,14 +295,21 @@ def run_workspace(args):
                "min_singularity_distance": (None if not result.reachable.any()
                                             else float(result.distance[result.reachable].min())),
                "failures": dict(result.failures), "files": [str(p) for p in written]}
+    headline = (f"{model.name}: {100 * result.fraction:.1f} % of the grid reachable; min distance to a "
+                f"singular set {summary['min_singularity_distance']}")
+    return print_workspace(args, summary, headline, "unreachable at {count} poses: {key}")
+
+
+def print_workspace(args, summary, headline, failure):
+    """The workspace summary: the JSON document, or ``headline``, one line per failure
+    (``failure`` formatted with ``key`` and ``count``) and the files written."""
     if args.json:
         print_json(summary)
-    else:
-        stdout.print(f"{model.name}: {100 * result.fraction:.1f} % of the grid reachable; min distance to a "
-                     f"singular set {summary['min_singularity_distance']}", soft_wrap=True)
-        for message, count in sorted(result.failures.items()):
-            stdout.print(f"  unreachable at {count} poses: {message}")
-        for path in written:
-            stdout.print(f"  wrote {path}")
+        return 0
+    stdout.print(headline, soft_wrap=True)
+    for key, count in sorted(summary["failures"].items()):
+        stdout.print("  " + failure.format(key=key, count=count))
+    for path in summary["files"]:
+        stdout.print(f"  wrote {path}")
     return 0
 

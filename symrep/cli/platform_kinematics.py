@@ -8,7 +8,7 @@ this module only formats them.
 
 import math
 
-from symrep.cli.kinematics import json_number, points_option, range_option
+from symrep.cli.kinematics import json_number, points_option, print_workspace, range_option
 from symrep.cli.output import print_json, stdout, with_document
 from symrep.errors import DomainError, SymrepError
 from symrep.models.platform_mechanism import ANGLES
@@ -96,13 +96,6 @@ def run_platform_workspace(args, model, out):
                "points": points, "fixed": {c: float(v) for c, v in result.fixed.items() if c not in axes},
                "reachable_fraction": result.fraction, "min_singularity_measure": measure,
                "failures": dict(result.failures), "files": [str(p) for p in written]}
-    if args.json:
-        print_json(summary)
-    else:
-        stdout.print(f"{model.name}: {100 * result.fraction:.1f} % of the {axes[0]} x {axes[1]} grid reachable; "
-                     f"min singularity measure {measure}", soft_wrap=True)
-        for leg, count in sorted(result.failures.items()):
-            stdout.print(f"  leg {leg} unreachable at {count} poses")
-        for path in written:
-            stdout.print(f"  wrote {path}")
-    return 0
+    headline = (f"{model.name}: {100 * result.fraction:.1f} % of the {axes[0]} x {axes[1]} grid reachable; "
+                f"min singularity measure {measure}")
+    return print_workspace(args, summary, headline, "leg {key} unreachable at {count} poses")
