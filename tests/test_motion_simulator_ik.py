@@ -70,7 +70,7 @@ def test_quintic_has_zero_rate_and_acceleration_at_both_ends():
 def test_joint_trajectory_rates_are_the_derivatives_of_the_angles():
     t = np.linspace(0.0, 8.0, 1601)
     q, qd, qdd = joint_trajectory(MODEL, t)
-    x, _, _ = reference_pose(t)
+    x, _, _ = reference_pose(MODEL, t)
     assert np.allclose(q[0], inverse_kinematics(MODEL, *x[0]).theta1, rtol=0, atol=1e-15)
     dt = t[1] - t[0]
     # central differences: error O(dt^2 * third derivative), dt = 5 ms; the jerk of a quintic

@@ -40,6 +40,13 @@ def test_printed_c2_loads():
     ("axial_inertia = 0.002 ", "axial_inertia = 0.0 ", "legs[0].rod.axial_inertia", "> 0"),
     ("roll_deg = [-20.0, 20.0]", "roll_deg = [20.0, -20.0]", "workspace.roll_deg", "-90 < low < high < 90"),
     ("coulomb = 8.0 ", "coulomb = -8.0 ", "legs[0].friction.coulomb", ">= 0"),
+    ("segments_s = [2.0, 3.0, 2.0]", "segments_s = [2.0, 0.0, 2.0]", "reference.segments_s[1]", "> 0"),
+    ("segments_s = [2.0, 3.0, 2.0]", "segments_s = 2.0", "reference.segments_s", "list of 1 to 101"),
+    ("roll_deg = [0.0, 15.0, -15.0, 0.0]", "roll_deg = [0.0, 15.0, 0.0]", "reference.roll_deg", "list of 4"),
+    ("pitch_deg = [0.0, -10.0, 10.0, 0.0]", "pitch_deg = [0.0, -100.0, 10.0, 0.0]", "reference.pitch_deg[1]",
+     "<= 90"),
+    ("duration_s = 8.0", "duration_s = 6.0", "reference.duration_s", ">= the sum of segments_s (7 s)"),
+    ("duration_s = 8.0", "durations = 8.0", "reference.durations", "unknown key"),
 ])
 def test_bad_fields_name_the_field_and_the_valid_range(tmp_path, old, new, field, rule):
     with pytest.raises(ModelError) as error:
@@ -53,3 +60,25 @@ def test_exactly_two_legs_are_required(tmp_path):
     path.write_text(cut)
     with pytest.raises(ModelError, match="exactly 2"):
         load_model(path)
+
+
+def test_the_reference_is_data_of_the_model():
+    from symrep.kinematics.trajectories import reference_pose, reference_profiles
+    import numpy as np
+
+    model = load_model("motion_simulator")
+    roll, pitch, duration = reference_profiles(model)
+    assert duration == 8.0 and roll.durations == (2.0, 3.0, 2.0)
+    x, xd, xdd = reference_pose(model, np.array([0.0, 2.0, 5.0, 7.0]))
+    assert np.allclose(np.degrees(x), [[0, 0], [15, -10], [-15, 10], [0, 0]], rtol=0, atol=1e-12)
+    assert not np.any(xd) and not np.any(xdd)
+
+
+def test_a_model_without_reference_says_so():
+    from symrep.errors import SymrepError
+    from symrep.kinematics.trajectories import reference_pose
+
+    model = load_model("motion_simulator_printed_c2")
+    assert model.reference is None
+    with pytest.raises(SymrepError, match=r"has no \[reference\] table"):
+        reference_pose(model, [0.0])

@@ -1,5 +1,8 @@
-"""Reference trajectories of Hong (2007): quintic roll/pitch profiles (Fig. 4) and the joint
-trajectories through the IK (Fig. 5).
+"""Reference motions of a motion simulator: quintic roll/pitch profiles and the joint trajectories
+through the IK.
+
+The waypoints and segment times are data: the model's ``[reference]`` table
+(:class:`symrep.models.motion_simulator.Reference`).
 
 A quintic segment from ``start`` to ``end`` over ``duration`` has zero velocity and acceleration at
 both ends: ``x(t) = start + (end - start) s(tau)``, ``s = 10 tau^3 - 15 tau^4 + 6 tau^5``,
@@ -78,15 +81,26 @@ class QuinticProfile:
         return x, xd, xdd
 
 
-# The amplitudes of Fig. 4 are not legible in the seed; symrep's reference: roll 0 -> +15 deg ->
-# -15 deg -> 0, pitch 0 -> -10 deg -> +10 deg -> 0, 2 s + 3 s + 2 s, then hold (8 s shown).
-REFERENCE_ROLL = QuinticProfile(tuple(np.radians([0.0, 15.0, -15.0, 0.0])), (2.0, 3.0, 2.0))
-REFERENCE_PITCH = QuinticProfile(tuple(np.radians([0.0, -10.0, 10.0, 0.0])), (2.0, 3.0, 2.0))
-REFERENCE_DURATION = 8.0
+def reference_profiles(model):
+    """The (roll, pitch) :class:`QuinticProfile` s and the duration (s) of ``model``'s reference.
+
+    Raises
+    ------
+    SymrepError
+        When the model has no ``[reference]`` table.
+    """
+    reference = getattr(model, "reference", None)
+    if reference is None:
+        raise SymrepError(f"model {model.name}: has no [reference] table (roll_deg, pitch_deg, segments_s, "
+                          "duration_s), so it has no reference motion")
+    return (QuinticProfile(reference.roll, reference.segments), QuinticProfile(reference.pitch, reference.segments),
+            reference.duration)
 
 
-def reference_pose(t, roll=REFERENCE_ROLL, pitch=REFERENCE_PITCH):
-    """Fig. 4: platform pose, rate and acceleration at ``t``: three arrays of shape (len(t), 2)."""
+def reference_pose(model, t):
+    """Platform pose, rate and acceleration of ``model``'s reference at ``t``: three arrays of
+    shape (len(t), 2) (rad, rad/s, rad/s^2)."""
+    roll, pitch, _ = reference_profiles(model)
     r, rd, rdd = roll(t)
     p, pd, pdd = pitch(t)
     return np.stack([r, p], 1), np.stack([rd, pd], 1), np.stack([rdd, pdd], 1)
@@ -104,8 +118,8 @@ def _ik_derivatives(model):
             [sp.lambdify(tuple(pose), h, "numpy", cse=True) for h in hessians])
 
 
-def joint_trajectory(model, t, roll=REFERENCE_ROLL, pitch=REFERENCE_PITCH):
-    """Fig. 5: motor angles q = (theta_11, theta_12), q' and q'' along the reference pose.
+def joint_trajectory(model, t):
+    """Motor angles q = (theta_11, theta_12), q' and q'' along ``model``'s reference pose.
 
     q = IK(x) (6)-(11); q' = (dIK/dx) x'; q'' = (dIK/dx) x'' + x'^T (d^2 IK/dx^2) x'.
 
@@ -118,8 +132,10 @@ def joint_trajectory(model, t, roll=REFERENCE_ROLL, pitch=REFERENCE_PITCH):
     ------
     DomainError
         When the reference leaves the reachable workspace (names the time, leg and condition).
+    SymrepError
+        When the model has no ``[reference]`` table.
     """
-    x, xd, xdd = reference_pose(t, roll, pitch)
+    x, xd, xdd = reference_pose(model, t)
     jac, hessians = _ik_derivatives(model)
     q, qd, qdd = (np.zeros(x.shape) for _ in range(3))
     for k, (pose, rate, acc) in enumerate(zip(x, xd, xdd)):

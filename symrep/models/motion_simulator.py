@@ -65,6 +65,18 @@ class Platform:
 
 
 @dataclass(frozen=True)
+class Reference:
+    """The reference motion of the platform (optional ``[reference]`` table): roll and pitch
+    waypoints (rad) joined by quintic segments of ``segments`` seconds, then held until
+    ``duration`` seconds (:mod:`symrep.kinematics.trajectories`)."""
+
+    roll: tuple
+    pitch: tuple
+    segments: tuple
+    duration: float
+
+
+@dataclass(frozen=True)
 class MotionSimulator:
     """The motion simulator: geometry (eq. (20)), crank length m, rod length n, two legs, the
     platform and the design workspace (roll and pitch ranges, radians)."""
@@ -81,6 +93,7 @@ class MotionSimulator:
     roll_range: tuple
     pitch_range: tuple
     path: str
+    reference: "Reference" = None
 
 
 MAX_GRAVITY = 1e3        # m/s^2, |g_i|
@@ -88,7 +101,7 @@ MAX_LENGTH = 1e3         # m: crank and rod lengths, |a_i|, |c_i|, centres of ma
 
 # table -> keys it may hold (refused otherwise, with a suggestion from VOCABULARY)
 KEYS = {
-    "": ("model", "geometry", "legs", "platform", "workspace"),
+    "": ("model", "geometry", "legs", "platform", "workspace", "reference"),
     "model": ("name", "kind", "description", "source", "gravity"),
     "geometry": ("crank_length", "rod_length"),
     "legs[]": ("name", "c", "a", "branch", "theta1_center_deg", "crank", "rod", "friction"),
@@ -97,7 +110,10 @@ KEYS = {
     "legs[].friction": ("coulomb", "viscous"),
     "platform": ("mass", "com", "inertia"),
     "workspace": ("roll_deg", "pitch_deg"),
+    "reference": ("roll_deg", "pitch_deg", "segments_s", "duration_s"),
 }
+MAX_SEGMENTS = 100       # quintic segments of a reference
+MAX_DURATION = 1e4       # s, a reference's length
 VOCABULARY = tuple(k for keys in KEYS.values() for k in keys)
 
 
@@ -149,6 +165,38 @@ def _range_deg(value, path, source):
     if not -90.0 < value[0] < value[1] < 90.0:
         raise ModelError(path, "must be [low, high] degrees with -90 < low < high < 90", list(value), source)
     return value
+
+
+def _series(value, path, low, high, unit, length=None, source=None):
+    """A list of 1..MAX_SEGMENTS + 1 numbers in (low, high) (``unit`` names them)."""
+    sizes = f"{length}" if length is not None else f"1 to {MAX_SEGMENTS + 1}"
+    if (not isinstance(value, list) or not 1 <= len(value) <= MAX_SEGMENTS + 1
+            or (length is not None and len(value) != length)):
+        raise ModelError(path, f"must be a list of {sizes} numbers ({unit})", value, source)
+    return tuple(fields.number(x, f"{path}[{i}]", minimum=low, strict=True, maximum=high, source=source)
+                 for i, x in enumerate(value))
+
+
+def _reference(problems, document):
+    """The optional ``[reference]`` table (None when absent)."""
+    if "reference" not in document:
+        return None
+    table = problems.table(document, "reference", "reference", KEYS["reference"], VOCABULARY)
+    segments = problems.get(table, "segments_s", "reference.segments_s", _series, 0.0, MAX_DURATION, "s")
+    waypoints = None if segments is None else len(segments) + 1
+    angles = [problems.get(table, key, f"reference.{key}", _series, -90.0, 90.0,
+                           "degrees, |x| <= 90, one more than segments_s", waypoints)
+              for key in ("roll_deg", "pitch_deg")]
+    duration = problems.get(table, "duration_s", "reference.duration_s", fields.number, minimum=0.0,
+                            strict=True, maximum=MAX_DURATION)
+    if segments is not None and duration is not None and duration < sum(segments):
+        problems.add(ModelError("reference.duration_s", f"must be >= the sum of segments_s ({sum(segments):g} s)",
+                                duration, problems.source))
+        return None
+    if None in angles or segments is None or duration is None:
+        return None
+    return Reference(tuple(math.radians(x) for x in angles[0]), tuple(math.radians(x) for x in angles[1]),
+                     segments, float(duration))
 
 
 def _leg_on_links(problems, legs, crank_length, rod_length):
@@ -205,6 +253,7 @@ def parse_motion_simulator(document, source):
     workspace = table(document, "workspace", "workspace", KEYS["workspace"], VOCABULARY)
     roll = get(workspace, "roll_deg", "workspace.roll_deg", _range_deg)
     pitch = get(workspace, "pitch_deg", "workspace.pitch_deg", _range_deg)
+    reference = _reference(problems, document)
     name = get(model, "name", "model.name", fields.identifier)
     description = get(model, "description", "model.description", fields.text)
     origin = get(model, "source", "model.source", fields.text)
@@ -215,5 +264,5 @@ def parse_motion_simulator(document, source):
         m=crank_length, n=rod_length, legs=tuple(legs), platform=Platform(mass, com, inertia),
         roll_range=tuple(math.radians(x) for x in roll),
         pitch_range=tuple(math.radians(x) for x in pitch),
-        path=str(source),
+        path=str(source), reference=reference,
     )

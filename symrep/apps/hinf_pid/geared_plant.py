@@ -74,7 +74,7 @@ def reference(scale=1.0, duration=None):
     from symrep.kinematics import trajectories
 
     model = load_model("motion_simulator")
-    total = float(duration or trajectories.REFERENCE_DURATION)
+    total = float(duration or trajectories.reference_profiles(model)[2])
     memo = {}   # every row samples the same grid (the IK costs ~1 ms a sample)
 
     def sample(t):

@@ -2,8 +2,8 @@
 
 * ``motion_simulator`` -- the paper's plant (issue 4): generated
   ``motion_simulator_forward_dynamics`` (M, C, g and Coulomb + viscous motor friction of the
-  shipped model), reference: ``symrep.kinematics.trajectories.joint_trajectory`` (Fig. 4 quintic
-  roll/pitch through the closed-form IK, Fig. 5).
+  shipped model), reference: ``symrep.kinematics.trajectories.joint_trajectory`` (the model's
+  ``[reference]``: the Fig. 4 quintic roll/pitch through the closed-form IK, Fig. 5).
 * ``scara`` -- test plant with the same interface (generated ``scara_forward_dynamics``, a joint
   quintic). The SCARA is light (about 0.1 kg m^2): the paper's gains make the sampled loop
   unstable at dt = 1 ms, so tests use small gains or a short dt.
@@ -57,7 +57,7 @@ def motion_simulator(generated_dir, duration=None):
         return _joint_reference(t.size, float(t[0]), float(t[-1]))
 
     return plant, Reference("Fig. 4 quintic roll/pitch through the IK (Fig. 5)",
-                            float(duration or trajectories.REFERENCE_DURATION), sample)
+                            float(duration or trajectories.reference_profiles(_motion_simulator_model())[2]), sample)
 
 
 PLANTS = {"motion_simulator": motion_simulator, "scara": scara}

@@ -9,7 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from symrep.kinematics.trajectories import REFERENCE_DURATION, joint_trajectory, reference_pose  # noqa: E402
+from symrep.kinematics.trajectories import joint_trajectory, reference_pose, reference_profiles  # noqa: E402
 
 
 def plot_workspace(result, model, path):
@@ -28,9 +28,10 @@ def plot_workspace(result, model, path):
 
 
 def plot_reference(model, fig4_path, fig5_path, samples=801):
-    """Fig. 4 (roll, pitch and rates) and Fig. 5 (theta_11, theta_12 and rates) as PNG files."""
-    t = np.linspace(0.0, REFERENCE_DURATION, samples)
-    x, xd, _ = reference_pose(t)
+    """Fig. 4 (roll, pitch and rates) and Fig. 5 (theta_11, theta_12 and rates) as PNG files, for
+    the model's ``[reference]``."""
+    t = np.linspace(0.0, reference_profiles(model)[2], samples)
+    x, xd, _ = reference_pose(model, t)
     q, qd, _ = joint_trajectory(model, t)
     paths = []
     for data, rates, labels, path, title in (
