@@ -10,6 +10,8 @@
 #define STEP_TOLERANCE 1e-08          /* m or rad, max |step| */
 #define RESIDUAL_TOLERANCE 1e-12  /* m^2 */
 #define MAX_STEP 0.25                /* m or rad: the damping bound */
+#define CHORD_TOLERANCE 1e-13        /* m or rad, estimated error after a chord step */
+#define CONTRACTION 0.5                          /* a chord step must at least halve the previous */
 
 /* Sign of B_ii each RSS leg must have (0: prismatic, no branch). */
 static const double branch[N] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
@@ -80,8 +82,8 @@ int stewart_6ups_forward_kinematics(const double *q, const double *guess, double
 {
     double x[N], f[N], A[N * N], B[N * N], dx[N];
     int perm[N];
-    double step = 0.0, scale, residual;
-    int i, k, status, used = 0, converged = 0;
+    double step = 0.0, previous = 0.0, scale, residual;
+    int i, k, status, used = 0, converged = 0, factored = 0, fresh;
 if (q == 0 || guess == 0 || pose == 0 || info == 0) {
         return SYMREP_ERR_ARGUMENT;
     }
@@ -97,14 +99,24 @@ if (q == 0 || guess == 0 || pose == 0 || info == 0) {
         }
         x[i] = guess[i];
     }
+    /* Newton, keeping the factors of A while the steps contract (chord steps): a warm start
+     * moves the pose little, so the A of the first iterate serves the later steps and each of
+     * them costs the residual only. A chord step that does not halve the previous one refreshes
+     * A at the current iterate (a plain Newton step), so a far guess converges as Newton does. */
     for (k = 0; k < NEWTON_ITERATIONS && !converged; ++k) {
-        status = stewart_6ups_loop_closure(x, q, f, A, B);
+        fresh = !factored;
+        if (fresh) {
+            status = stewart_6ups_loop_closure(x, q, f, A, B);
+        } else {
+            status = stewart_6ups_closure_residual(x, q, f, dx);  /* f only; dx is overwritten below */
+        }
         if (status != SYMREP_OK) {
             return SYMREP_ERR_NOT_CONVERGED;  /* the iterate left the finite range */
         }
-        if (!lu_factor(A, perm)) {
+        if (fresh && !lu_factor(A, perm)) {
             return SYMREP_ERR_SINGULAR;
         }
+        factored = 1;
         lu_solve(A, perm, f, dx);
         step = 0.0;
         for (i = 0; i < N; ++i) {
@@ -113,13 +125,22 @@ if (q == 0 || guess == 0 || pose == 0 || info == 0) {
         if (!(step - step == 0.0)) {
             return SYMREP_ERR_NOT_CONVERGED;
         }
+        if (!fresh && !(step <= CONTRACTION * previous)) {
+            factored = 0;  /* not contracting: refresh A here, the step is not taken */
+            continue;
+        }
         /* Damping: bound the step so a far guess cannot jump to another assembly mode. */
         scale = step > MAX_STEP ? MAX_STEP / step : 1.0;
         for (i = 0; i < N; ++i) {
             x[i] -= scale * dx[i];
         }
         used = k + 1;
-        converged = step <= STEP_TOLERANCE;
+        /* After a Newton step the error is ~K step^2; after a chord step that contracted by
+         * theta = step / previous <= CONTRACTION it is ~theta / (1 - theta) step (the estimate
+         * of simplified Newton, Hairer & Wanner, Solving ODEs II, IV.8). */
+        converged = fresh ? step <= STEP_TOLERANCE
+                          : step * step / (previous - step) <= CHORD_TOLERANCE;
+        previous = step;
     }
     if (!converged) {
         return SYMREP_ERR_NOT_CONVERGED;

@@ -24,6 +24,7 @@ NEWTON_ITERATIONS = 30       # cap; a warm start converges in 3-5
 STEP_TOLERANCE = 1e-8        # m or rad: the step after which the error is ~K 1e-16 (quadratic)
 RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
 MAX_STEP = 0.25              # m or rad, damping bound of one Newton step
+CHORD_TOLERANCE = 1e-13      # m or rad: estimated error theta / (1 - theta) |step| after a chord step
 
 
 def pose_port(sim, example=None, ranges=None):
@@ -98,9 +99,11 @@ def platform_functions(model):
 
 
 def forward_kinematics_casadi(closure, model, name):
-    """CasADi FK ``(q, guess) -> (pose, info)``: the C algorithm (damped Newton, fixed cap) unrolled.
+    """CasADi FK ``(q, guess) -> (pose, info)``: damped Newton with the C code's cap, unrolled.
 
-    Unlike C it cannot return early: it runs all iterations (a converged Newton step is ~0).
+    Unlike C it cannot return early: it runs all iterations (a converged Newton step is ~0). It
+    takes full Newton steps only (C keeps A's factors while chord steps contract); both stop at the
+    same root within the step tolerances.
     """
     n = len(model.legs)
     q, guess = ca.MX.sym("q", n), ca.MX.sym("guess", n)
@@ -144,6 +147,7 @@ def _solve_context(model, sim):
         "fj_ports": _ports("pose", "q", "J_fk", "measure"), "fj_inputs": _ports("pose", "q", size=len(model.legs)),
         "guard": f"SYMREP_{p.upper()}_SOLVE_H", "iterations": NEWTON_ITERATIONS,
         "step_tol": repr(STEP_TOLERANCE), "residual_tol": repr(RESIDUAL_TOLERANCE), "max_step": repr(MAX_STEP),
+        "chord_tol": repr(CHORD_TOLERANCE),
         "pose_names": ", ".join(str(s) for s in sim.pose), "convention": CONVENTIONS[model.convention],
         "actuator_names": ", ".join(f"{leg.name} ({'crank angle, rad' if leg.type == 'RSS' else 'length, m'})"
                                     for leg in model.legs),
@@ -171,7 +175,8 @@ def solver_entries(model):
     return [
         {"name": f"{p}_forward_kinematics", "c_symbol": f"{p}_forward_kinematics", "header": f"c/{p}_solve.h",
          "casadi_file": f"casadi/{p}_forward_kinematics.casadi",
-         "doc": f"damped Newton on the loop closure, at most {NEWTON_ITERATIONS} iterations, branch checked",
+         "doc": f"damped Newton on the loop closure (chord steps while they contract), at most "
+                f"{NEWTON_ITERATIONS} iterations, branch checked",
          "inputs": [{**vec("q", n, "rad or m", "actuators"), "example": q_home},
                     {**vec("guess", n, "m, rad", "starting pose"), "example": home}],
          "outputs": [vec("pose", n, "m, rad", "pose"), vec("info", 2, "1, m^2", "(iterations, max |f|)")]},
