@@ -82,7 +82,9 @@ class Program:
         outputs : list of Expr
             Expressions in the program's symbols and inputs.
         seeds : dict
-            Input symbol -> its tangent (an expression; absent inputs have tangent 0).
+            Input symbol -> its tangent (an expression; absent inputs have tangent 0). A seeded
+            program symbol keeps its seed: its definition is not differentiated (a value whose
+            derivative is known otherwise, e.g. by the implicit function theorem).
 
         Returns
         -------
@@ -100,6 +102,8 @@ class Program:
             return sp.Add(*terms).replace(sp.DiracDelta, lambda *args: sp.Integer(0)).xreplace(known)
 
         for symbol, expr in self.needed(outputs):
+            if symbol in seeds:
+                continue
             d = derivative(expr)
             if d != 0:
                 tangents[symbol] = self.let(d)

@@ -2,7 +2,9 @@
 the loop closure with A = df/dpose and B = df/dq, the inverse Jacobian (FunctionSpecs through the
 core backends), and the damped-Newton forward kinematics and forward Jacobian rendered from
 ``templates/c/platform_solve.{c,h}.jinja`` (CasADi: the same Newton unrolled, see
-:func:`forward_kinematics_casadi`)."""
+:func:`forward_kinematics_casadi`); the dynamics in the pose coordinates, inverse and forward
+dynamics (straight-line programs of :mod:`symrep.mechanics.platform_dynamics`, their own unit
+``c/<name>_dynamics.{c,h}``)."""
 
 from functools import lru_cache
 
@@ -17,6 +19,7 @@ from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
 from symrep.kinematics.platform_closure import symbolic_platform
 from symrep.kinematics.platform_ik import ik
+from symrep.mechanics.platform_dynamics import derive_platform_dynamics
 from symrep.models import load_model
 from symrep.models.platform_mechanism import CONVENTIONS
 
@@ -183,6 +186,78 @@ def solver_entries(model):
          "outputs": [{"name": "J_fk", "shape": [n, n], "layout": f"row-major {n}x{n}", "unit": "pose/actuator",
                       "description": "dpose/dq"}, vec("measure", 1, "1", "|det A| / prod |A_i.|")]},
     ]
+
+
+def _dynamics_spec(name, model, doc, inputs, outputs, program, conditions):
+    values = [e for port in outputs for e in port.flat()] + [c.expr for c in conditions]
+    return FunctionSpec(name, model.name, doc, tuple(inputs), tuple(outputs), tuple(conditions), cse="none",
+                        definitions=tuple(program.needed(values)))
+
+
+def _pose_units(model):
+    """Per free coordinate: (position, rate, acceleration, generalized force) units."""
+    units = [("rad", "rad/s", "rad/s^2", "N m") if c in ("roll", "pitch", "yaw") else ("m", "m/s", "m/s^2", "N")
+             for c in model.free]
+    return [", ".join(u[k] for u in units) for k in range(4)]
+
+
+@lru_cache(maxsize=None)
+def platform_dynamics_functions(model):
+    """FunctionSpecs ``{name: spec}`` of the dynamics of ``model`` (pose space and actuators).
+
+    Layouts: ``M``, ``C``, ``J_ik`` row-major n x n over the free pose coordinates (and the legs,
+    rows of J_ik); ``g``, ``tau`` vectors. Units per pose coordinate: m or rad (position), N or
+    N m (generalized force: g, M x'', C x'); actuator forces tau joint side (crank torque N m for
+    RSS, leg force N for UPS/SPS; the motor side is N eta tau_m, :mod:`symrep.mechanics.transmission`).
+    """
+    dyn = derive_platform_dynamics(model)
+    sim = symbolic_platform(model)
+    program, n, p = dyn.program, dyn.n, model.name
+    home, _ = _home_example(model)
+    position, rate, acceleration, force = _pose_units(model)
+    pose_in = pose_port(sim, tuple(home), tuple(model.ranges))
+    rate_in = Port("pose_rate", sp.Matrix(dyn.pose_rate), rate, "pose rates x'", tuple([0.0] * n))
+    acc = sp.Matrix(sp.symbols(f"pose_acc1:{n + 1}", real=True))
+    tau = sp.Matrix(sp.symbols(f"tau1:{n + 1}", real=True))
+    acc_in = Port("pose_acc", acc, acceleration, "pose accelerations x''", tuple([0.0] * n))
+    tau_units = ", ".join("N m" if leg.type == "RSS" else "N" for leg in model.legs)
+    tau_in = Port("tau", tau, "N m or N", f"actuator forces, joint side, per leg ({tau_units})", tuple([0.0] * n))
+    conditions = tuple(DomainCondition(expr, status, message, strict) for expr, status, strict, message in dyn.conditions)
+    matrix = lambda rows: sp.Matrix(rows)  # noqa: E731
+    M = Port("M", matrix(dyn.M), "kg, kg m, kg m^2 (pose units)", "M_x(x): sum W L^T L, symmetric >= 0")
+    C = Port("C", matrix(dyn.C), "M_x units per s", "C_x(x, x'): sum W L^T L', M_x' - 2 C_x skew")
+    g = Port("g", matrix(dyn.g), force, "g_x(x) = dV/dx")
+    specs = {}
+    specs[f"{p}_dynamics"] = _dynamics_spec(
+        f"{p}_dynamics", model,
+        "Pose-space dynamics M_x(x) x'' + C_x(x, x') x' + g_x(x) = J_ik^T (tau - tau_f): platform, legs and "
+        "reflected rotors (docs/parallel_mechanisms.md, Dynamics); actuator values from the closed-form IK.",
+        (pose_in, rate_in), (M, C, g), program, conditions)
+    specs[f"{p}_actuator_rates"] = _dynamics_spec(
+        f"{p}_actuator_rates", model,
+        "Actuator rates q' = J_ik x', J_ik = -B^-1 A, and the acceleration bias J_ik' x' (q'' = J_ik x'' + J_ik' x').",
+        (pose_in, rate_in),
+        (Port("q_dot", matrix(dyn.qdot), "rad/s or m/s", "actuator rates"),
+         Port("J_ik", matrix(dyn.J_ik), "actuator unit per pose unit", "dq/dpose"),
+         Port("q_acc_bias", matrix(dyn.bias), "rad/s^2 or m/s^2", "J_ik' x'")),
+        program, conditions)
+    tau_out, pivots = dyn.inverse_dynamics(list(acc))
+    specs[f"{p}_inverse_dynamics"] = _dynamics_spec(
+        f"{p}_inverse_dynamics", model,
+        "Actuator forces tau = J_ik^-T (M_x x'' + C_x x' + g_x) + tau_f(J_ik x'); the solve is a generated "
+        "LDL^T of J_ik J_ik^T ((J_ik J_ik^T) tau' = J_ik h), SYMREP_ERR_SINGULAR at a non-positive pivot.",
+        (pose_in, rate_in, acc_in), (Port("tau", matrix(tau_out), "N m or N", "actuator forces, joint side"),),
+        program, conditions + tuple(DomainCondition(d, "SYMREP_ERR_SINGULAR", f"LDL^T pivot {k} of J_ik J_ik^T > 0",
+                                                    True) for k, d in enumerate(pivots)))
+    acc_out, pivots = dyn.forward_dynamics(list(tau))
+    specs[f"{p}_forward_dynamics"] = _dynamics_spec(
+        f"{p}_forward_dynamics", model,
+        "Pose accelerations x'' = M_x^-1 (J_ik^T (tau - tau_f(J_ik x')) - C_x x' - g_x) at a pose, by a generated "
+        "LDL^T of M_x, SYMREP_ERR_SINGULAR at a non-positive pivot.",
+        (pose_in, rate_in, tau_in), (Port("pose_acc", matrix(acc_out), acceleration, "pose accelerations x''"),),
+        program, conditions + tuple(DomainCondition(d, "SYMREP_ERR_SINGULAR", f"LDL^T pivot {k} of M_x > 0", True)
+                                    for k, d in enumerate(pivots)))
+    return specs
 
 
 def build_unit(model_ref):

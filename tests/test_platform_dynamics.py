@@ -1,0 +1,50 @@
+"""Dynamics of the platform kind (symrep.mechanics.platform_dynamics) against pinocchio's
+closed-loop constraintDynamics (symrep.oracles.pinocchio_platform), per shipped platform model."""
+
+import numpy as np
+import pytest
+
+from symrep.codegen.casadi_backend import casadi_function
+from symrep.codegen.units.platform_mechanism import platform_dynamics_functions
+from symrep.models import load_model
+from symrep.oracles.pinocchio_platform import PinocchioPlatform
+
+MODELS = ("hong_simulator", "stewart_6ups", "rotary_hexapod_6rss", "hong_simulator_geared")
+TOLERANCE = 1e-10          # relative, issue 13 item 3
+
+
+def _functions(name):
+    model = load_model(name)
+    specs = platform_dynamics_functions(model)
+    return model, {key[len(model.name) + 1:]: casadi_function(spec) for key, spec in specs.items()}
+
+
+def _states(model, count, seed):
+    rng = np.random.default_rng(seed)
+    low, high = (np.array([r[k] for r in model.ranges]) for k in (0, 1))
+    for _ in range(count):
+        span = high - low
+        yield rng.uniform(low, high), rng.uniform(-2, 2, model.dof) * span, rng.uniform(-20, 20, model.dof) * span
+
+
+def _relative(value, reference):
+    return float(np.max(np.abs(value - reference)) / np.max(np.abs(reference)))
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_forward_dynamics_matches_pinocchio_constraint_dynamics(name):
+    """x'' of symrep's forward dynamics = pinocchio's at random states in the declared pose range."""
+    model, f = _functions(name)
+    oracle = PinocchioPlatform(model)
+    worst = 0.0
+    for x, xd, a in _states(model, 5, 13):
+        position, velocity = oracle.constraint_residual(x, xd)
+        assert position < 1e-12 and velocity < 1e-12        # the oracle's state closes the loops
+        tau = np.array(f["inverse_dynamics"](x, xd, a)).ravel()      # friction included
+        a_symrep = np.array(f["forward_dynamics"](x, xd, tau)).ravel()
+        assert _relative(a_symrep, a) < 1e-11           # forward(inverse(a)) = a
+        q_dot = np.array(f["actuator_rates"](x, xd)[0]).ravel()
+        tau_f = [leg.friction.coulomb * np.sign(w) + leg.friction.viscous * w for leg, w in zip(model.legs, q_dot)]
+        a_pin = oracle.pose_accelerations(x, xd, tau - np.array(tau_f))  # pinocchio has no friction
+        worst = max(worst, _relative(a_symrep, a_pin))
+    assert worst < TOLERANCE, worst
