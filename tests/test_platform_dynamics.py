@@ -48,3 +48,30 @@ def test_forward_dynamics_matches_pinocchio_constraint_dynamics(name):
         a_pin = oracle.pose_accelerations(x, xd, tau - np.array(tau_f))  # pinocchio has no friction
         worst = max(worst, _relative(a_symrep, a_pin))
     assert worst < TOLERANCE, worst
+
+
+def test_stewart_dynamics_obligations_are_proved():
+    from symrep.proofs.obligation import PROVED, discharge
+    from symrep.proofs.platform_mechanism import obligations
+
+    results = {o.name: discharge(o) for o in obligations("stewart_6ups") if o.name.startswith("dynamics_")}
+    assert set(results) == {"dynamics_M_symmetric_psd", "dynamics_Mdot_minus_2C_skew", "dynamics_actuator_space_skew"}
+    for name, result in results.items():
+        assert result.status == PROVED, (name, result.detail)
+
+
+def test_the_rational_point_check_refutes_a_wrong_coriolis_matrix(monkeypatch):
+    """C_x doubled: N + N^T = M_x' - 2 (C + C^T) != 0, found exactly and printed."""
+    import copy
+
+    import symrep.proofs.platform_dynamics as module
+    from symrep.mechanics.platform_dynamics import derive_platform_dynamics
+
+    model = load_model("hong_simulator")
+    wrong = copy.copy(derive_platform_dynamics(model, closed_form=False))
+    wrong.C = [[2 * e for e in row] for row in wrong.C]
+    monkeypatch.setattr(module, "derive_platform_dynamics", lambda m, closed_form=True: wrong)
+    verdict = module.check_skew(model)
+    assert not verdict.holds and verdict.decided
+    assert verdict.residual.startswith("(N + N^T) entry") and "at roll: tan/2=" in verdict.detail
+

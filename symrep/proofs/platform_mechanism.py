@@ -11,6 +11,9 @@
   regular, det A != 0 with the IK's actuator values (``closure_regular_on_box``).
 * Hong's simulator: the platform-kind closure equals the closure of the ``motion_simulator`` kind
   row by row, exactly (``closure_equals_motion_simulator``).
+* The dynamics (:mod:`symrep.proofs.platform_dynamics`): M_x symmetric PSD and M_x' - 2 C_x skew
+  by structure (the latter also exactly at rational points), and the actuator-space skewness for
+  every invertible J_ik (exact symbolic identity).
 """
 
 from functools import lru_cache
@@ -23,6 +26,7 @@ from symrep.models import load_model
 from symrep.proofs.exact import zero_residual
 from symrep.proofs.interval_box import certify_positive, certify_regular
 from symrep.proofs.obligation import Obligation, Verdict
+from symrep.proofs import platform_dynamics as dynamics
 from symrep.proofs.radicals import zero_with_radicals
 
 MAX_BOXES = 6000
@@ -159,6 +163,18 @@ def obligations(model_ref):
     result.append(Obligation("closure_regular_on_box", name,
                              "det A != 0 (no parallel singularity) at every pose of the declared range (intervals)",
                              lambda: check_closure_regular(model)))
+    result += [
+        Obligation("dynamics_M_symmetric_psd", name,
+                   "M_x(x) = sum W L^T L is symmetric positive semidefinite at every regular pose (every W "
+                   "symmetric PSD; platform rotation: the triangle inequality of the principal moments)",
+                   lambda: dynamics.check_mass_matrix(model)),
+        Obligation("dynamics_Mdot_minus_2C_skew", name,
+                   "M_x'(x, x') - 2 C_x(x, x') is skew-symmetric (structure; independently exact at rational "
+                   "points with M_x' differentiated from M_x)", lambda: dynamics.check_skew(model)),
+        Obligation("dynamics_actuator_space_skew", name,
+                   "M_q = K^T M_x K, C_q = K^T (M_x K' + C_x K) (K = J_ik^-1): M_q' - 2 C_q skew for every "
+                   "invertible K, given the pose-space skewness", lambda: dynamics.check_actuator_space_skew(model.dof)),
+    ]
     if model.central_joint == "universal" and len(model.legs) == 2 and types == {"RSS"}:
         result.append(Obligation("closure_equals_motion_simulator", name,
                                  "the closure equals the motion_simulator kind's (3)-(5) for the same mechanism",
