@@ -70,10 +70,10 @@ def _motion_simulator():
 
 
 def _platform_mechanism():
-    from symrep.codegen.units.platform_mechanism import build_unit
+    from symrep.codegen.units.platform_mechanism import build_units
     from symrep.kinematics.platform_describe import describe
     from symrep.proofs.platform_mechanism import obligations
-    return describe, obligations, build_unit
+    return describe, obligations, build_units
 
 
 def _lazy(loader, index):

@@ -280,3 +280,19 @@ def build_unit(model_ref):
                     extra_manifest={"solvers": {"header": f"c/{model.name}_solve.h",
                                                 "source": f"c/{model.name}_solve.c",
                                                 "functions": solver_entries(model)}})
+
+
+def build_dynamics_unit(model_ref):
+    """The :class:`EmitUnit` ``c/<name>_dynamics.{c,h}``: pose-space dynamics, actuator rates,
+    inverse and forward dynamics (straight-line programs, no further CSE)."""
+    model = load_model(model_ref)
+    specs = platform_dynamics_functions(model)
+    return EmitUnit(name=f"{model.name}_dynamics", model=model.name, origin=origin_of(model),
+                    description=f"{model.description}: dynamics in the pose coordinates and the actuators",
+                    functions=list(specs.values()), parameters={})
+
+
+def build_units(model_ref):
+    """Both units of a platform mechanism (what ``symrep emit`` writes): :func:`build_unit` and
+    :func:`build_dynamics_unit`."""
+    return [build_unit(model_ref), build_dynamics_unit(model_ref)]
