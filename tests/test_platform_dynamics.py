@@ -75,3 +75,33 @@ def test_the_rational_point_check_refutes_a_wrong_coriolis_matrix(monkeypatch):
     assert not verdict.holds and verdict.decided
     assert verdict.residual.startswith("(N + N^T) entry") and "at roll: tan/2=" in verdict.detail
 
+
+
+def test_hong_platform_file_has_the_motion_simulator_kinds_dynamics():
+    """hong_simulator (platform kind) reduced to the cranks: M_q = K^T M_x K, C_q v = K^T (C_x x' -
+    M_x K J_ik' x'), g_q = K^T g_x equal the motion_simulator kind's structured M, C v, g (its emitted
+    CasADi functions) at the same (q, v), 1e-12 relative."""
+    from pathlib import Path
+
+    import casadi as ca
+
+    from symrep.kinematics.platform_ik import ik
+    from symrep.runtime.native import GENERATED
+
+    def load(name):
+        return ca.Function.load(str(Path(GENERATED) / "casadi" / f"{name}.casadi"))
+
+    model, f = _functions("hong_simulator")
+    old = {k: load(f"motion_simulator_{k}") for k in ("mass_matrix", "coriolis_matrix", "gravity")}
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        x, v = rng.uniform(-0.3, 0.3, 2), rng.uniform(-2, 2, 2)        # pose (rad) in the range, crank rates
+        q = ik(model, x).values
+        K = np.linalg.inv(np.array(f["actuator_rates"](x, np.zeros(2))[1]))
+        xd = K @ v
+        M, C, g = (np.array(a) for a in f["dynamics"](x, xd))
+        bias = np.array(f["actuator_rates"](x, xd)[2]).ravel()
+        M_q, Cv_q, g_q = K.T @ M @ K, K.T @ (C @ xd - M @ K @ bias), K.T @ g.ravel()
+        assert _relative(M_q, np.array(old["mass_matrix"](q, x))) < 1e-12
+        assert _relative(Cv_q, np.array(old["coriolis_matrix"](q, x, v)) @ v) < 1e-12
+        assert _relative(g_q, np.array(old["gravity"](q, x)).ravel()) < 1e-12
