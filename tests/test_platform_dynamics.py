@@ -105,3 +105,25 @@ def test_hong_platform_file_has_the_motion_simulator_kinds_dynamics():
         assert _relative(M_q, np.array(old["mass_matrix"](q, x))) < 1e-12
         assert _relative(Cv_q, np.array(old["coriolis_matrix"](q, x, v)) @ v) < 1e-12
         assert _relative(g_q, np.array(old["gravity"](q, x)).ravel()) < 1e-12
+
+
+def test_reflected_screw_inertia_of_ups_legs_matches_pinocchio_armature(tmp_path):
+    """A UPS leg with a transmission (ball screw, N = 1000 rad/m, J_m = 2e-4 kg m^2: 200 kg reflected on
+    the length) against pinocchio's armature on the prismatic joint."""
+    from pathlib import Path
+
+    import symrep.models
+
+    text = (Path(symrep.models.__file__).parent / "data" / "stewart_6ups.toml").read_text()
+    text = text.replace('name = "stewart_6ups"', 'name = "stewart_screw"').replace(
+        "  [legs.friction]", "  [legs.transmission]\n  ratio = 1000.0\n  rotor_inertia = 2.0e-4\n  [legs.friction]")
+    path = tmp_path / "stewart_screw.toml"
+    path.write_text(text)
+    model, f = _functions(str(path))
+    assert all(leg.transmission.reflected_inertia == pytest.approx(200.0) for leg in model.legs)
+    oracle = PinocchioPlatform(model)
+    for x, xd, a in _states(model, 3, 5):
+        M, C, g = (np.array(v) for v in f["dynamics"](x, xd))
+        J = np.array(f["actuator_rates"](x, xd)[1])
+        tau = np.linalg.solve(J.T, M @ a + C @ xd + g.ravel())       # friction-free actuator forces
+        assert _relative(oracle.pose_accelerations(x, xd, tau), a) < TOLERANCE
