@@ -19,7 +19,8 @@ RTOL = 1e-12
 
 def _symbolic(spec, inputs):
     """The spec's program and outputs evaluated at 30 significant digits."""
-    env = {s: sp.Float(float(v), 30) for s, v in zip(spec.input_symbols(), np.concatenate([np.ravel(i) for i in inputs]))}
+    values = np.concatenate([np.ravel(i) for i in inputs])
+    env = {s: sp.Float(float(v), 30) for s, v in zip(spec.input_symbols(), values)}
     for symbol, expr in spec.definitions:
         env[symbol] = expr.xreplace(env).evalf(30)
     return [np.array([float(e.xreplace(env).evalf(30)) for e in port.flat()]) for port in spec.outputs]

@@ -173,7 +173,8 @@ def obligations(model_ref):
                    "points with M_x' differentiated from M_x)", lambda: dynamics.check_skew(model)),
         Obligation("dynamics_actuator_space_skew", name,
                    "M_q = K^T M_x K, C_q = K^T (M_x K' + C_x K) (K = J_ik^-1): M_q' - 2 C_q skew for every "
-                   "invertible K, given the pose-space skewness", lambda: dynamics.check_actuator_space_skew(model.dof)),
+                   "invertible K, given the pose-space skewness",
+                   lambda: dynamics.check_actuator_space_skew(model.dof)),
     ]
     if model.central_joint == "universal" and len(model.legs) == 2 and types == {"RSS"}:
         result.append(Obligation("closure_equals_motion_simulator", name,

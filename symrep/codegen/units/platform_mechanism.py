@@ -222,7 +222,8 @@ def platform_dynamics_functions(model):
     acc_in = Port("pose_acc", acc, acceleration, "pose accelerations x''", tuple([0.0] * n))
     tau_units = ", ".join("N m" if leg.type == "RSS" else "N" for leg in model.legs)
     tau_in = Port("tau", tau, "N m or N", f"actuator forces, joint side, per leg ({tau_units})", tuple([0.0] * n))
-    conditions = tuple(DomainCondition(expr, status, message, strict) for expr, status, strict, message in dyn.conditions)
+    conditions = tuple(DomainCondition(expr, status, message, strict)
+                       for expr, status, strict, message in dyn.conditions)
     matrix = lambda rows: sp.Matrix(rows)  # noqa: E731
     M = Port("M", matrix(dyn.M), "kg, kg m, kg m^2 (pose units)", "M_x(x): sum W L^T L, symmetric >= 0")
     C = Port("C", matrix(dyn.C), "M_x units per s", "C_x(x, x'): sum W L^T L', M_x' - 2 C_x skew")
