@@ -1,5 +1,6 @@
 """symrep.compile: the generated CPython extension (shapes, out=, batches, statuses, the GIL)."""
 
+import os
 import subprocess
 import sys
 import threading
@@ -192,6 +193,62 @@ def test_the_batch_loop_releases_the_gil(scara):
     returned = time.perf_counter()
     sleeper.join()
     assert woke[0] - called < (returned - called) / 2
+
+
+def test_threads_split_a_batch_with_results_identical_to_one_loop(scara):
+    # every row is evaluated by the same C function on its own inputs, so any split must give the
+    # single-thread loop's bits; 10 007 rows split unevenly (prime) and over more threads than CPUs
+    Q, V, T = states(10_007)
+    one = scara.dynamics(Q, V, threads=1)
+    for threads in (None, 2, 3, 64):
+        for got, want in zip(scara.dynamics(Q, V, threads=threads), one):
+            np.testing.assert_array_equal(got, want)
+    out = np.full((10_007, 2), -7.0)
+    scara.forward_dynamics(Q, V, T, out=out, threads=5)
+    np.testing.assert_array_equal(out, scara.forward_dynamics(Q, V, T, threads=1))
+    assert scara.mass_matrix(Q[:3], threads=8).shape == (3, 2, 2)     # more threads than rows
+    assert scara.mass_matrix(np.zeros((0, 2)), threads=4).shape == (0, 2, 2)
+
+
+def test_the_default_thread_count_follows_the_cpus_and_the_batch_size(scara):
+    from symrep.runtime.extension import MAX_THREADS, MIN_ROWS_PER_THREAD
+
+    cpus = min(len(os.sched_getaffinity(0)), MAX_THREADS)
+    assert scara.batch_threads(0) == 1 and scara.batch_threads(MIN_ROWS_PER_THREAD - 1) == 1
+    assert scara.batch_threads(10_000) == max(1, min(cpus, 10_000 // MIN_ROWS_PER_THREAD))
+    assert scara.batch_threads(10**9) == cpus
+    assert scara.batch_threads(10, threads=4) == 4 and scara.batch_threads(3, threads=4) == 3
+
+
+@pytest.mark.parametrize("threads", [1, 2, 4])
+def test_a_threaded_batch_raises_for_its_lowest_failing_row(scara, threads):
+    # failures in the first, a middle and the last chunk of every split: whichever thread finishes
+    # first, the error is the single-thread one, for the lowest row
+    Q, V, T = states(9_000)
+    Q[8_990, 0] = np.nan
+    V[4_700, 1] = np.inf
+    Q[2_300, 1] = np.nan
+    out = np.full((9_000, 2), -7.0)
+    with pytest.raises(StatusError, match="at batch index 2300") as caught:
+        scara.forward_dynamics(Q, V, T, out=out, threads=threads)
+    assert caught.value.index == 2_300 and caught.value.status == "SYMREP_ERR_NONFINITE_INPUT"
+    np.testing.assert_array_equal(caught.value.inputs["q"], Q[2_300])
+    np.testing.assert_array_equal(out[:2_300], scara.forward_dynamics(Q[:2_300], V[:2_300], T[:2_300]))
+    assert (out[2_300] == -7.0).all() and (out[4_700] == -7.0).all() and (out[8_990] == -7.0).all()
+    status = np.full(9_000, -1, dtype=np.int32)
+    scara.forward_dynamics(Q, V, T, status=status, threads=threads)
+    assert np.flatnonzero(status).tolist() == [2_300, 4_700, 8_990]
+
+
+@pytest.mark.parametrize("threads", [0, -1, 65, 2**70, 2.0, "2", True])
+def test_a_bad_threads_value_names_the_argument_and_the_range(scara, threads):
+    message = r"scara_mass_matrix: threads must be an integer from 1 to 64 \(or None for the default\); got "
+    with pytest.raises(ValueError, match=message):
+        scara.mass_matrix(np.zeros((5, 2)), threads=threads)
+    with pytest.raises(ValueError, match=message):
+        scara.mass_matrix(np.zeros(2), threads=threads)
+    with pytest.raises(ValueError, match="batch_threads: threads must be an integer from 1 to 64"):
+        scara.batch_threads(5, threads=threads)
 
 
 def test_a_second_compile_reuses_the_cached_build(scara, cache):

@@ -61,13 +61,17 @@ class CompiledModel:
         The cache folder holding the emitted tree and the built extension.
     functions : dict of str to dict
         Method name -> its manifest record (ports, shapes, units, docs).
+    batch_threads : callable
+        ``batch_threads(n, threads=None)``: the number of threads a batch of ``n`` rows uses, by
+        default or with ``threads=`` given (validated as the functions validate it).
     """
 
     def __init__(self, model, folder, module, entries):
         self.model, self.folder = model, Path(folder)
         self.functions = {method_name(e, model): e for e in entries}
+        self.batch_threads = module.batch_threads
         for method in self.functions:
-            if method in ("model", "folder", "functions"):
+            if method in ("model", "folder", "functions", "batch_threads"):
                 raise SymrepError(f"{model}: generated function {method!r} clashes with an attribute")
             # The builtin itself, not a wrapper: attribute lookup is the only Python-level cost.
             setattr(self, method, getattr(module, method))

@@ -24,7 +24,13 @@ TEMPLATE = "python/extension.c.jinja"
 _IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # C99 for the generated library (its Makefile); the extension includes Python.h, which needs C11 on
 # 3.11+ for static_assert, so it is compiled as C11 with the same warnings-as-errors.
-EXTENSION_CFLAGS = ("-std=c11", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Werror")
+# -pthread: batches are split across POSIX threads (the template's run_batch).
+EXTENSION_CFLAGS = ("-std=c11", "-O2", "-fPIC", "-shared", "-pthread", "-Wall", "-Wextra", "-Werror")
+# The valid range of threads= is 1..MAX_THREADS; by default a batch gets one thread per CPU the
+# process may use (at most MAX_THREADS) but never fewer than MIN_ROWS_PER_THREAD rows per thread,
+# below which starting a thread costs more than its share of the loop (docs/python_api.md).
+MAX_THREADS = 64
+MIN_ROWS_PER_THREAD = 2048
 
 
 def compiler():
@@ -35,7 +41,7 @@ def compiler():
 def build_signature():
     """Everything besides the emitted sources that changes the built module (part of the cache key)."""
     return "\n".join([__version__, (TEMPLATE_DIR / TEMPLATE).read_text(), compiler(), *EXTENSION_CFLAGS,
-                      sys.version, np.__version__, sysconfig.get_config_var("EXT_SUFFIX") or ""])
+                      f"threads {MAX_THREADS} {MIN_ROWS_PER_THREAD}", sys.version, np.__version__, sysconfig.get_config_var("EXT_SUFFIX") or ""])
 
 
 def _port_context(port):
@@ -63,7 +69,7 @@ def method_name(entry, model_name):
 def docstring(method, entry):
     """The method's docstring: text signature (for ``inspect``), summary and ports with units."""
     inputs = [p["name"] for p in entry["inputs"]]
-    lines = [f"{method}($module, {', '.join(inputs)}, *, out=None, status=None)", "--", "",
+    lines = [f"{method}($module, {', '.join(inputs)}, *, out=None, status=None, threads=None)", "--", "",
              entry["doc"], "", f"Calls the generated C function ``{entry['c_symbol']}``.", "",
              "Parameters", "----------"]
     for port in entry["inputs"]:
@@ -73,7 +79,10 @@ def docstring(method, entry):
     lines += ["out : ndarray or tuple of ndarray, optional",
               "    Caller-owned float64 C-contiguous outputs of the result shapes.",
               "status : ndarray of int32, optional",
-              "    Receives the status per state instead of raising StatusError.", "",
+              "    Receives the status per state instead of raising StatusError.",
+              "threads : int, optional",
+              f"    Threads for a batch, 1 to {MAX_THREADS} (default: one per CPU the process may use,",
+              f"    at most one per {MIN_ROWS_PER_THREAD} rows; a single state runs on the calling thread).", "",
               "Returns", "-------"]
     for port in entry["outputs"]:
         shape = _port_context(port)
@@ -95,6 +104,7 @@ def extension_source(module, entries, headers, model_name, origin):
     return render(TEMPLATE, module=_identifier(module), version=__version__,
                   origin=origin,
                   headers=sorted(headers), functions=functions, max_ports=max_ports,
+                  max_threads=MAX_THREADS, min_rows_per_thread=MIN_ROWS_PER_THREAD,
                   module_doc_literal=c_string_literal(f"Generated C functions of {origin}."))
 
 
