@@ -7,6 +7,7 @@ test_nonlinear_repetitive_simulation.py, ``assumptions`` in test_nonlinear_repet
 """
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,7 +26,8 @@ def run_json(capsys, *argv):
 
 
 def test_every_schema_is_a_valid_draft_2020_12_schema():
-    assert {"derive", "check", "simulate", "zpetc", "assumptions", "ik", "fk", "workspace"} <= set(DOCUMENTS)
+    assert {"derive", "check", "simulate", "zpetc", "assumptions", "ik", "fk", "workspace", "emit", "import",
+            "demo"} <= set(DOCUMENTS)
     for schema in DOCUMENTS.values():
         Draft202012Validator.check_schema(schema)
 
@@ -71,12 +73,90 @@ def test_simulate_json_is_valid(capsys, tmp_path):
     assert len(ratios) == 2 and all(abs(r - 0.7) < 0.02 for r in ratios), ratios
 
 
+def test_emit_json_lists_what_it_wrote_and_what_check_finds_stale(capsys, tmp_path):
+    out = tmp_path / "gen"
+    emit = ["emit", "--unit", "hinf_pid", "--out", str(out)]   # the quickest unit: nothing to derive
+    code, written = run_json(capsys, *emit, "--json")
+    on_disk = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    assert code == 0 and valid("emit", written)["mode"] == "write" and written["files"] == on_disk
+    assert written["removed"] == [] and written["casadi_functions"] == sum(p.startswith("casadi/") for p in on_disk)
+    code, checked = run_json(capsys, *emit, "--check", "--json")
+    assert code == 0 and valid("emit", checked)["up_to_date"] is True and checked["files"] == on_disk
+    source = next(p for p in on_disk if p.endswith(".c"))
+    (out / source).write_text("/* edited */\n")
+    (out / "c" / "mine.c").write_text("int mine;\n")
+    code, checked = run_json(capsys, *emit, "--check", "--json")
+    assert code == 1 and valid("emit", checked)["up_to_date"] is False
+    assert checked["stale"] == [source] and checked["extra"] == ["c/mine.c"]
+
+
+def test_emit_text_output_is_unchanged_without_json(capsys, tmp_path):
+    out = tmp_path / "gen"
+    assert main(["emit", "--unit", "hinf_pid", "--out", str(out)]) == 0
+    captured, files = capsys.readouterr(), sum(p.is_file() for p in out.rglob("*"))
+    assert captured.out == "" and " ".join(captured.err.split()) == f"wrote {files} files to {out}"
+
+
+def test_import_json_carries_the_model_document_and_its_toml(capsys, tmp_path):
+    from symrep.cli.import_robot import import_text
+
+    urdf = Path(__file__).resolve().parent / "data" / "tilted_arm.urdf"
+    code, document = run_json(capsys, "import", str(urdf), "--json")
+    assert code == 0 and valid("import", document)["output"] is None
+    assert document["toml"] == import_text(urdf) and document["joints"] == ["a", "b", "c"]
+    assert document["model"]["joints"][1]["type"] == "prismatic" and document["tip"] == "tool"
+    toml = tmp_path / "arm.toml"
+    code, document = run_json(capsys, "import", str(urdf), "-o", str(toml), "--lock", "b=0.25", "--json")
+    assert code == 0 and valid("import", document)["output"] == str(toml) and toml.read_text() == document["toml"]
+    assert document["locked"] == {"b": 0.25} and document["joints"] == ["a", "c"]
+    corrupted = json.loads(json.dumps(document))
+    corrupted["model"]["joints"][0]["link"]["mass"] = "2.0"
+    assert not validator("import").is_valid(corrupted)
+    del corrupted["toml"]
+    assert not validator("import").is_valid(corrupted)
+    code, document = run_json(capsys, "import", str(tmp_path / "missing.urdf"), "--json")
+    assert code == 2 and valid("import", document)["error"]["field"] == "urdf"
+
+
+def test_demo_json_records_every_step_and_a_failing_one(capsys, monkeypatch):
+    # Stand-in steps (the real ones take minutes; tests of each step's work are elsewhere): the JSON
+    # and text summaries of a passing step with styled cells and of a step that raises.
+    from rich.text import Text
+
+    from symrep.cli import demo
+
+    def broken(progress):
+        raise RuntimeError("no compiler")
+
+    monkeypatch.setattr(demo, "steps", lambda: [
+        ("first", lambda progress: [("generated/", "12 files"), ("check", Text("ok", style="green"))]),
+        ("second", broken)])
+    code, document = run_json(capsys, "demo", "--json")
+    assert code == 1 and valid("demo", document)["summary"]["steps"] == 2 and document["summary"]["failed"] == 1
+    first, second = document["steps"]
+    assert first["ok"] and first["error"] is None and first["rows"] == [
+        {"what": "generated/", "result": "12 files"}, {"what": "check", "result": "ok"}]
+    assert not second["ok"] and second["error"] == "RuntimeError: no compiler"
+    assert second["rows"] == [{"what": "second", "result": "FAILED: RuntimeError: no compiler"}]
+    corrupted = json.loads(json.dumps(document))
+    corrupted["steps"][1]["ok"] = True       # an error text on a step marked ok
+    assert not validator("demo").is_valid(corrupted)
+    corrupted["steps"][1]["seconds"] = "0.1"
+    assert not validator("demo").is_valid(corrupted)
+    assert main(["demo"]) == 1                # the text summary: the same table as before, as TSV when piped
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "step\tresult\tseconds" and lines[1].startswith("generated/\t12 files\t")
+    assert lines[2] == "check\tok\t" and lines[3].startswith("second\tFAILED: RuntimeError: no compiler\t")
+
+
 @pytest.mark.parametrize("argv, verb, exit_code, field", [
     (("ik", "--roll", "1.5", "--pitch", "0", "--json"), "ik", 3, None),
     (("check", "--model", "scara", "--name", "no_such_*", "--json"), "check", 1, None),
     (("simulate", "nonlinear-repetitive", "--param", "periods=1", "--json", "--no-plots"), "simulate", 2, None),
     (("derive", "no_such_model", "--json"), "derive", 2, None),
     (("zpetc", "--num", "1", "--den", "1", "1", "--dt", "0", "--json"), "zpetc", 2, None),
+    (("emit", "--json"), "emit", 2, None),
+    (("emit", "no_such_model", "--out", "unused", "--json"), "emit", 2, None),
 ])
 def test_errors_with_json_print_the_error_object_on_stdout(capsys, argv, verb, exit_code, field):
     code, document = run_json(capsys, *argv)

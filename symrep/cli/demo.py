@@ -2,7 +2,8 @@
 
 The foundation steps (prove, emit, build, cross-check) come first, then every application's demo
 steps in registry order (:data:`symrep.apps.APPLICATIONS`); each returns summary rows
-``[(what, result)]``.
+``[(what, result)]``. With ``--json`` the same summary is one document on stdout
+(docs/schemas/demo.schema.json): a record per step (title, seconds, ok, rows, error) and totals.
 """
 
 import time
@@ -11,7 +12,7 @@ from rich.text import Text
 
 from symrep.apps import APPLICATIONS
 from symrep.cli import demo_steps
-from symrep.cli.output import print_table, progress_bar, stderr
+from symrep.cli.output import print_json, print_table, progress_bar, stderr
 
 FOUNDATION = [
     ("prove every obligation", demo_steps.prove),
@@ -29,21 +30,37 @@ def steps():
 
 def register(subparsers):
     parser = subparsers.add_parser("demo", help="derive, prove, emit, build and summarise everything")
+    parser.add_argument("--json", action="store_true",
+                        help="print the summary as JSON instead of the table (docs/schemas/demo.schema.json)")
     parser.set_defaults(run=run)
 
 
 def run(args):
     table = []
-    failed = False
+    records = []
     for title, step in steps():
         stderr.rule(title)
         start = time.perf_counter()
+        error = None
         try:
             rows = step(progress_bar)
         except Exception as exc:  # the demo reports every step, then fails at the end
-            rows, failed = [(title, Text(f"FAILED: {type(exc).__name__}: {exc}", style="red"))], True
+            error = f"{type(exc).__name__}: {exc}"
+            rows = [(title, Text(f"FAILED: {error}", style="red"))]
         elapsed = time.perf_counter() - start
         for i, (what, result) in enumerate(rows):
             table.append([what, result, f"{elapsed:.1f}" if i == 0 else ""])
-    print_table(["step", "result", "seconds"], table)
+        records.append({"title": title, "seconds": elapsed, "ok": error is None, "error": error,
+                        "rows": [{"what": _plain(what), "result": _plain(result)} for what, result in rows]})
+    failed = sum(not record["ok"] for record in records)
+    if args.json:
+        print_json({"steps": records, "summary": {"steps": len(records), "failed": failed,
+                                                  "seconds": sum(record["seconds"] for record in records)}})
+    else:
+        print_table(["step", "result", "seconds"], table)
     return 1 if failed else 0
+
+
+def _plain(cell):
+    """A summary cell as plain text (a rich Text loses its style)."""
+    return cell.plain if isinstance(cell, Text) else str(cell)

@@ -5,6 +5,7 @@ import subprocess
 
 from symrep.application import build_committed_units, committed_units, obligations, renames
 from symrep.apps import APPLICATIONS
+from symrep.cli.emit import casadi_function_count
 from symrep.cli.output import progress_bar
 from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
@@ -36,7 +37,7 @@ def emit():
     with progress_bar("emitting", len(units)) as advance:
         files = render_tree(units, progress=advance, renamed_from=renames(APPLICATIONS))
     write_tree(files, GENERATED)
-    functions = sum(1 for name in files if name.startswith("casadi/"))
+    functions = casadi_function_count(files)
     return [("generated/", f"{len(files)} files, {functions} CasADi functions")]
 
 

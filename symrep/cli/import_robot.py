@@ -3,6 +3,7 @@
 import sys
 from pathlib import Path
 
+from symrep.cli.output import print_json
 from symrep.errors import SymrepError
 
 
@@ -21,6 +22,9 @@ def register(subparsers):
                         help="gravity in m/s^2 (default pinocchio's 0 0 -9.81)")
     parser.add_argument("--keep-angles", action="store_true",
                         help="do not round placement angles within 1e-9 rad of k pi/2")
+    parser.add_argument("--json", action="store_true",
+                        help="print the model (document and TOML text) as JSON instead of the TOML "
+                        "(docs/schemas/import.schema.json); with -o the file is written as well")
     parser.set_defaults(run=run)
 
 
@@ -41,6 +45,12 @@ def parse_locks(pairs):
 
 def import_text(urdf, tip=None, locks=None, name=None, gravity=None, exact_angles=True):
     """The TOML text of a URDF's chain, validated by loading it back (nothing written)."""
+    return imported_model(urdf, tip, locks, name, gravity, exact_angles)[1]
+
+
+def imported_model(urdf, tip=None, locks=None, name=None, gravity=None, exact_angles=True):
+    """``(document, text)``: the model document of a URDF's chain (as its TOML parses) and its TOML
+    text, validated by loading it back (nothing written)."""
     from symrep.models.serial_chain import parse_serial_chain
     from symrep.models.toml_text import toml_text
     from symrep.models.urdf_import import urdf_document
@@ -52,17 +62,23 @@ def import_text(urdf, tip=None, locks=None, name=None, gravity=None, exact_angle
               f"merged). Tip frame: {document['frames'][0]['name']}; locked joints: {lock_text} and any "
               "joint off the path to the tip (at 0).\nLengths m, angles rad, masses kg, inertias kg m^2 "
               "about the CoM in the joint frame.")
-    return toml_text(document, header)
+    return document, toml_text(document, header)
 
 
 def run(args):
-    text = import_text(args.urdf, tip=args.tip, locks=parse_locks(args.lock), name=args.name,
-                       gravity=args.gravity, exact_angles=not args.keep_angles)
-    if args.output is None:
-        sys.stdout.write(text)
-        return 0
-    from symrep.codegen.files import write_atomically
+    locks = parse_locks(args.lock)
+    document, text = imported_model(args.urdf, tip=args.tip, locks=locks, name=args.name,
+                                    gravity=args.gravity, exact_angles=not args.keep_angles)
+    if args.output is not None:
+        from symrep.codegen.files import write_atomically
 
-    write_atomically(args.output, text)
-    print(f"wrote {args.output}", file=sys.stderr)
+        write_atomically(args.output, text)
+        print(f"wrote {args.output}", file=sys.stderr)
+    if args.json:
+        print_json({"urdf": str(args.urdf), "output": None if args.output is None else str(args.output),
+                    "name": document["model"]["name"], "tip": document["frames"][0]["name"],
+                    "joints": [joint["name"] for joint in document["joints"]], "locked": locks,
+                    "model": document, "toml": text})
+    elif args.output is None:
+        sys.stdout.write(text)
     return 0
