@@ -8,15 +8,21 @@ short runs, wall clock):
   * ``casadi.Function`` of the same expressions (CasADi's SX virtual machine);
   * pinocchio's Python bindings: ``crba`` + ``computeCoriolisMatrix`` + ``computeGeneralizedGravity``
     (the named baseline; ratios are baseline / implementation, > 1 = faster than pinocchio);
-and batches of N = 10 000 states through the extension (one C loop, GIL released), reported per
-state and as the speed-up per state over single extension calls and over single ctypes calls, next
-to the C-only floor: bench/harness/batch_loop.c calling ``scara_dynamics`` over the same number of
-states with no Python at all (-O2, the generated Makefile's optimisation).
+and batches of N = 10 000 states through the extension (GIL released), on one thread
+(``threads=1``: one C loop) and on the default number of threads (``dyn.batch_threads(N)``: one
+per CPU the process may use, at most one per MIN_ROWS_PER_THREAD rows), reported per state, with
+the threads used, and as the speed-up per state over single extension calls and over single ctypes
+calls, next to the C-only floor: bench/harness/batch_loop.c calling ``scara_dynamics`` over the same
+number of states on one thread with no Python at all (-O2, the generated Makefile's optimisation).
+A last table times batches of 512 to 16 384 rows on one thread and on two, out= buffers: where a
+second thread starts to pay (the basis of MIN_ROWS_PER_THREAD). The load average before and after
+is recorded: on a shared machine the threaded figures need idle CPUs.
 
 Run: ``.venv/bin/python bench/bench_python_calls.py``. Writes out/bench/python_calls.json.
 """
 
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -30,6 +36,7 @@ from rich.console import Console
 from rich.table import Table
 
 import symrep
+from symrep.runtime.extension import MIN_ROWS_PER_THREAD
 from symrep.runtime.native import GENERATED, NativeFunction
 from symrep.models import load_model
 from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
@@ -66,13 +73,34 @@ def single_calls(dyn, q, v):
     return {name: (best_ns(stmt, namespace, number), via) for name, (stmt, via, number) in statements.items()}
 
 
+def batch_namespace(dyn, rng, n):
+    Q, V = rng.uniform(-3, 3, (n, 2)), rng.uniform(-4, 4, (n, 2))
+    return {"dyn": dyn.dynamics, "Q": Q, "V": V,
+            "out": (np.empty((n, 2, 2)), np.empty((n, 2, 2)), np.empty((n, 2)))}
+
+
 def batch_calls(dyn, rng):
-    """ns per state for a batch of BATCH states, fresh outputs and out= buffers."""
-    Q, V = rng.uniform(-3, 3, (BATCH, 2)), rng.uniform(-4, 4, (BATCH, 2))
-    namespace = {"dyn": dyn.dynamics, "Q": Q, "V": V,
-                 "out": (np.empty((BATCH, 2, 2)), np.empty((BATCH, 2, 2)), np.empty((BATCH, 2)))}
-    return {"fresh outputs": best_ns("dyn(Q, V)", namespace, 2) / BATCH,
-            "out= buffers": best_ns("dyn(Q, V, out=out)", namespace, 2) / BATCH}
+    """{label: (ns per state, threads)} for a batch of BATCH states: one thread and the default,
+    fresh outputs and out= buffers."""
+    namespace = batch_namespace(dyn, rng, BATCH)
+    default = dyn.batch_threads(BATCH)
+    result = {}
+    for threads, label in ((1, "1 thread"), (default, f"default, {default} threads")):
+        namespace["threads"] = threads
+        for outputs, statement in (("fresh outputs", "dyn(Q, V, threads=threads)"),
+                                   ("out= buffers", "dyn(Q, V, out=out, threads=threads)")):
+            result[f"{label}, {outputs}"] = (best_ns(statement, namespace, 2) / BATCH, threads)
+    return result
+
+
+def thread_crossover(dyn, rng):
+    """{rows: {threads: ns per state}} with out= buffers, one thread against two."""
+    table = {}
+    for n in (512, 1024, 2048, 4096, 8192, 16384):
+        namespace = batch_namespace(dyn, rng, n)
+        number = max(2, 40_000 // n)
+        table[n] = {t: best_ns(f"dyn(Q, V, out=out, threads={t})", namespace, number) / n for t in (1, 2)}
+    return table
 
 
 def c_loop_ns():
@@ -87,6 +115,7 @@ def c_loop_ns():
 
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
+    load_before = os.getloadavg()
     rng = np.random.default_rng(0)
     q, v = rng.uniform(-3, 3, 2), rng.uniform(-4, 4, 2)
     dyn = symrep.compile("scara")
@@ -99,19 +128,36 @@ def main():
     console = Console()
     console.print(table)
     batch = batch_calls(dyn, rng)
-    batch["C loop, no Python (floor)"] = c_loop_ns()
+    batch["C loop, no Python (floor)"] = (c_loop_ns(), 1)
     fresh = single["symrep extension, fresh outputs"][0]
     ctypes_ns = single["symrep ctypes NativeFunction"][0]
-    batch_table = Table("batch of 10 000", "ns/state", "vs single extension call", "vs single ctypes call",
-                        "vs pinocchio bindings", title="SCARA M + C + g, batched (one C loop, GIL released)")
-    for name, ns in batch.items():
-        batch_table.add_row(name, f"{ns:.1f}", f"{fresh / ns:.1f}x", f"{ctypes_ns / ns:.0f}x", f"{baseline / ns:.0f}x")
+    batch_table = Table("batch of 10 000", "threads", "ns/state", "vs single extension call", "vs single ctypes call",
+                        "vs pinocchio bindings", title="SCARA M + C + g, batched (GIL released)")
+    for name, (ns, threads) in batch.items():
+        batch_table.add_row(name, str(threads), f"{ns:.1f}", f"{fresh / ns:.1f}x", f"{ctypes_ns / ns:.0f}x",
+                            f"{baseline / ns:.0f}x")
     console.print(batch_table)
+    crossover = thread_crossover(dyn, rng)
+    crossover_table = Table("rows", "1 thread, ns/state", "2 threads, ns/state", "2 threads vs 1",
+                            title=f"where a second thread pays (out= buffers; default: >= {MIN_ROWS_PER_THREAD} "
+                            "rows per thread)")
+    for n, by_threads in crossover.items():
+        crossover_table.add_row(str(n), f"{by_threads[1]:.1f}", f"{by_threads[2]:.1f}",
+                                f"{by_threads[1] / by_threads[2]:.2f}x")
+    console.print(crossover_table)
+    load_after = os.getloadavg()
+    console.print(f"load average (1, 5, 15 min) before {load_before}, after {load_after}; "
+                  f"CPUs usable: {len(os.sched_getaffinity(0))}")
     record = {"single_ns": {name: ns for name, (ns, _) in single.items()},
               "single_speedup_vs_pinocchio": {name: baseline / ns for name, (ns, _) in single.items()},
-              "batch": {"states": BATCH, "ns_per_state": batch,
-                        "speedup_vs_single_extension_call": {k: fresh / ns for k, ns in batch.items()},
-                        "speedup_vs_single_ctypes_call": {k: ctypes_ns / ns for k, ns in batch.items()}}}
+              "batch": {"states": BATCH, "ns_per_state": {k: ns for k, (ns, _) in batch.items()},
+                        "threads": {k: t for k, (_, t) in batch.items()},
+                        "speedup_vs_single_extension_call": {k: fresh / ns for k, (ns, _) in batch.items()},
+                        "speedup_vs_single_ctypes_call": {k: ctypes_ns / ns for k, (ns, _) in batch.items()}},
+              "thread_crossover_ns_per_state": {str(n): {str(t): ns for t, ns in v.items()}
+                                                for n, v in crossover.items()},
+              "load_average": {"before": load_before, "after": load_after},
+              "cpus": len(os.sched_getaffinity(0))}
     (OUT / "python_calls.json").write_text(json.dumps(record, indent=2) + "\n")
     print(f"wrote {OUT / 'python_calls.json'}", file=sys.stderr)
 

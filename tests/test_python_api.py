@@ -206,18 +206,20 @@ def test_threads_split_a_batch_with_results_identical_to_one_loop(scara):
     out = np.full((10_007, 2), -7.0)
     scara.forward_dynamics(Q, V, T, out=out, threads=5)
     np.testing.assert_array_equal(out, scara.forward_dynamics(Q, V, T, threads=1))
-    assert scara.mass_matrix(Q[:3], threads=8).shape == (3, 2, 2)     # more threads than rows
+    np.testing.assert_array_equal(scara.mass_matrix(Q[:300], threads=8), one[0][:300])   # > blocks
     assert scara.mass_matrix(np.zeros((0, 2)), threads=4).shape == (0, 2, 2)
 
 
 def test_the_default_thread_count_follows_the_cpus_and_the_batch_size(scara):
-    from symrep.runtime.extension import MAX_THREADS, MIN_ROWS_PER_THREAD
+    from symrep.runtime.extension import BLOCK_ROWS, MAX_THREADS, MIN_ROWS_PER_THREAD
 
     cpus = min(len(os.sched_getaffinity(0)), MAX_THREADS)
     assert scara.batch_threads(0) == 1 and scara.batch_threads(MIN_ROWS_PER_THREAD - 1) == 1
     assert scara.batch_threads(10_000) == max(1, min(cpus, 10_000 // MIN_ROWS_PER_THREAD))
     assert scara.batch_threads(10**9) == cpus
-    assert scara.batch_threads(10, threads=4) == 4 and scara.batch_threads(3, threads=4) == 3
+    # threads= is honoured up to one thread per block of BLOCK_ROWS rows
+    assert scara.batch_threads(4 * BLOCK_ROWS, threads=4) == 4 == scara.batch_threads(10**6, threads=4)
+    assert scara.batch_threads(2 * BLOCK_ROWS + 1, threads=4) == 3 and scara.batch_threads(3, threads=4) == 1
 
 
 @pytest.mark.parametrize("threads", [1, 2, 4])
@@ -228,10 +230,11 @@ def test_a_threaded_batch_raises_for_its_lowest_failing_row(scara, threads):
     Q[8_990, 0] = np.nan
     V[4_700, 1] = np.inf
     Q[2_300, 1] = np.nan
-    out = np.full((9_000, 2), -7.0)
-    with pytest.raises(StatusError, match="at batch index 2300") as caught:
-        scara.forward_dynamics(Q, V, T, out=out, threads=threads)
-    assert caught.value.index == 2_300 and caught.value.status == "SYMREP_ERR_NONFINITE_INPUT"
+    for _ in range(20):      # the threads' timing differs from run to run; the error must not
+        out = np.full((9_000, 2), -7.0)
+        with pytest.raises(StatusError, match="at batch index 2300") as caught:
+            scara.forward_dynamics(Q, V, T, out=out, threads=threads)
+        assert caught.value.index == 2_300 and caught.value.status == "SYMREP_ERR_NONFINITE_INPUT"
     np.testing.assert_array_equal(caught.value.inputs["q"], Q[2_300])
     np.testing.assert_array_equal(out[:2_300], scara.forward_dynamics(Q[:2_300], V[:2_300], T[:2_300]))
     assert (out[2_300] == -7.0).all() and (out[4_700] == -7.0).all() and (out[8_990] == -7.0).all()

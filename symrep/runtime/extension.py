@@ -31,6 +31,8 @@ EXTENSION_CFLAGS = ("-std=c11", "-O2", "-fPIC", "-shared", "-pthread", "-Wall", 
 # below which starting a thread costs more than its share of the loop (docs/python_api.md).
 MAX_THREADS = 64
 MIN_ROWS_PER_THREAD = 2048
+# Threads take rows from a shared batch BLOCK_ROWS at a time (a late thread takes fewer blocks).
+BLOCK_ROWS = 256
 
 
 def compiler():
@@ -41,7 +43,7 @@ def compiler():
 def build_signature():
     """Everything besides the emitted sources that changes the built module (part of the cache key)."""
     return "\n".join([__version__, (TEMPLATE_DIR / TEMPLATE).read_text(), compiler(), *EXTENSION_CFLAGS,
-                      f"threads {MAX_THREADS} {MIN_ROWS_PER_THREAD}", sys.version, np.__version__, sysconfig.get_config_var("EXT_SUFFIX") or ""])
+                      f"threads {MAX_THREADS} {MIN_ROWS_PER_THREAD} {BLOCK_ROWS}", sys.version, np.__version__, sysconfig.get_config_var("EXT_SUFFIX") or ""])
 
 
 def _port_context(port):
@@ -104,7 +106,7 @@ def extension_source(module, entries, headers, model_name, origin):
     return render(TEMPLATE, module=_identifier(module), version=__version__,
                   origin=origin,
                   headers=sorted(headers), functions=functions, max_ports=max_ports,
-                  max_threads=MAX_THREADS, min_rows_per_thread=MIN_ROWS_PER_THREAD,
+                  max_threads=MAX_THREADS, min_rows_per_thread=MIN_ROWS_PER_THREAD, block_rows=BLOCK_ROWS,
                   module_doc_literal=c_string_literal(f"Generated C functions of {origin}."))
 
 
