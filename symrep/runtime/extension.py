@@ -31,9 +31,9 @@ EXTENSION_CFLAGS = ("-std=c11", "-O2", "-fPIC", "-shared", "-pthread", "-Wall", 
 # below which starting a thread costs more than its share of the loop (docs/python_api.md).
 MAX_THREADS = 64
 MIN_ROWS_PER_THREAD = 2048
-# Threads take rows from a shared batch in blocks of at least BLOCK_ROWS rows (a late thread takes
-# fewer); a batch gets at most one thread per BLOCK_ROWS rows.
-BLOCK_ROWS = 64
+# Threads take rows from a shared batch BLOCK_ROWS at a time (a late thread takes fewer blocks, a
+# preempted one holds up at most one); a batch gets at most one thread per block.
+BLOCK_ROWS = 128
 
 
 def compiler():
