@@ -13,12 +13,15 @@ and batches of N = 10 000 states through the extension (GIL released), on one th
 per CPU the process may use, at most one per MIN_ROWS_PER_THREAD rows), reported per state, with
 the threads used, and as the speed-up per state over single extension calls and over single ctypes
 calls, next to the C-only floor: bench/harness/batch_loop.c calling ``scara_dynamics`` over the same
-number of states on one thread with no Python at all (-O2, the generated Makefile's optimisation).
+number of states on one thread with no Python at all (-O2, the generated Makefile's optimisation),
+and the combined throughput of one such process per CPU at once (what any number of threads can
+get from the machine).
 A last table times batches of 512 to 16 384 rows on one thread and on two, out= buffers: where a
 second thread starts to pay (the basis of MIN_ROWS_PER_THREAD). The load average before and after
 is recorded: on a shared machine the threaded figures need idle CPUs.
 
-Run: ``.venv/bin/python bench/bench_python_calls.py``. Writes out/bench/python_calls.json.
+Each figure is the best of ROUNDS interleaved rounds (see ROUNDS). Run:
+``.venv/bin/python bench/bench_python_calls.py``. Writes out/bench/python_calls.json.
 """
 
 import json
@@ -44,6 +47,10 @@ from symrep.oracles.pinocchio_serial_chain import PinocchioDynamics
 OUT = Path(__file__).resolve().parents[1] / "out" / "bench"
 HARNESS = Path(__file__).resolve().parent / "harness"
 BATCH = 10_000
+# Every measurement is repeated in ROUNDS interleaved rounds and its best round kept: this shared
+# virtual machine alternates, over seconds, between phases where everything runs at full speed and
+# phases ~1.7x slower, so a ratio of two figures taken in different phases would be off by that much.
+ROUNDS = 5
 BASELINE = "pinocchio bindings (crba + coriolis + gravity)"
 
 
@@ -103,14 +110,31 @@ def thread_crossover(dyn, rng):
     return table
 
 
-def c_loop_ns():
-    """ns per state of the C-only batch loop (bench/harness/batch_loop.c)."""
+def best_rounds(measure, rounds):
+    """``measure()`` -> {key: (ns, info)} (or {key: {sub: ns}}) repeated; the best round per key."""
+    best = {}
+    for _ in range(rounds):
+        for key, value in measure().items():
+            if isinstance(value, dict):
+                best[key] = {k: min(v, best.get(key, {}).get(k, v)) for k, v in value.items()}
+            elif key not in best or value[0] < best[key][0]:
+                best[key] = value
+    return best
+
+
+def c_loop_ns(copies):
+    """ns per state of the C-only batch loop (bench/harness/batch_loop.c): on one CPU, and the
+    combined throughput of ``copies`` processes running it at once (one per CPU: the most any
+    number of threads can get from this machine), ``1 / sum(1 / ns_i)``."""
     with tempfile.TemporaryDirectory() as scratch:
         binary = Path(scratch) / "batch_loop"
         subprocess.run(["cc", "-std=c99", "-O2", f"-I{GENERATED / 'c'}", str(HARNESS / "batch_loop.c"),
                         str(GENERATED / "c" / "scara.c"), "-o", str(binary), "-lm"], check=True)
-        result = subprocess.run([str(binary)], check=True, capture_output=True, text=True)
-    return json.loads(result.stdout)["ns_per_state"]
+        single = json.loads(subprocess.run([str(binary)], check=True, capture_output=True,
+                                           text=True).stdout)["ns_per_state"]
+        running = [subprocess.Popen([str(binary)], stdout=subprocess.PIPE, text=True) for _ in range(copies)]
+        each = [json.loads(process.communicate()[0])["ns_per_state"] for process in running]
+    return single, 1 / sum(1 / ns for ns in each)
 
 
 def main():
@@ -119,7 +143,20 @@ def main():
     rng = np.random.default_rng(0)
     q, v = rng.uniform(-3, 3, 2), rng.uniform(-4, 4, 2)
     dyn = symrep.compile("scara")
-    single = single_calls(dyn, q, v)
+    cpus = len(os.sched_getaffinity(0))
+
+    def one_round():
+        one_cpu, all_cpus = c_loop_ns(cpus)
+        loops = {"C loop, no Python (floor, one CPU)": (one_cpu, 1)}
+        if cpus > 1:
+            loops[f"C loop on {cpus} CPUs at once ({cpus} processes, combined)"] = (all_cpus, cpus)
+        return {**{("single", k): v for k, v in single_calls(dyn, q, v).items()},
+                **{("batch", k): v for k, v in batch_calls(dyn, rng).items()},
+                **{("batch", k): v for k, v in loops.items()}}
+
+    measured = best_rounds(one_round, ROUNDS)
+    single = {k: v for (kind, k), v in measured.items() if kind == "single"}
+    batch = {k: v for (kind, k), v in measured.items() if kind == "batch"}
     baseline = single[BASELINE][0]
     table = Table("implementation", "ns/call", "vs pinocchio bindings", "called via",
                   title="SCARA M + C + g from Python, one state per call")
@@ -127,8 +164,6 @@ def main():
         table.add_row(name, f"{ns:.0f}", f"{baseline / ns:.2f}x", via)
     console = Console()
     console.print(table)
-    batch = batch_calls(dyn, rng)
-    batch["C loop, no Python (floor)"] = (c_loop_ns(), 1)
     fresh = single["symrep extension, fresh outputs"][0]
     ctypes_ns = single["symrep ctypes NativeFunction"][0]
     batch_table = Table("batch of 10 000", "threads", "ns/state", "vs single extension call", "vs single ctypes call",
@@ -137,7 +172,7 @@ def main():
         batch_table.add_row(name, str(threads), f"{ns:.1f}", f"{fresh / ns:.1f}x", f"{ctypes_ns / ns:.0f}x",
                             f"{baseline / ns:.0f}x")
     console.print(batch_table)
-    crossover = thread_crossover(dyn, rng)
+    crossover = best_rounds(lambda: thread_crossover(dyn, rng), ROUNDS)
     crossover_table = Table("rows", "1 thread, ns/state", "2 threads, ns/state", "2 threads vs 1",
                             title=f"where a second thread pays (out= buffers; default: >= {MIN_ROWS_PER_THREAD} "
                             "rows per thread)")
