@@ -195,7 +195,7 @@ def _rate_seeds(actuators, rates):
     return seeds
 
 
-def _leg_bodies(program, leg, actuator, A, C, i, J_row, gravity_points):
+def _leg_bodies(program, leg, actuator, A, C, J_row, gravity_points):
     """Energy terms of one leg; appends (mass, position) of its centres of mass."""
     terms = []
     t = leg.transmission or direct_drive()
@@ -279,7 +279,7 @@ def derive_platform_dynamics(model, closed_form=True):
     terms = [EnergyTerm("platform.mass", sp.Matrix([[exact(plat.mass)]]), [gravity_points[0][1]]),
              EnergyTerm("platform.rotation", euler, [[R[m][j] for m in range(3)] for j in range(3)])]
     for i, (leg, actuator, (A, C)) in enumerate(zip(model.legs, actuators, joints)):
-        terms += _leg_bodies(program, leg, actuator, A, C, i, J[i], gravity_points)
+        terms += _leg_bodies(program, leg, actuator, A, C, J[i], gravity_points)
 
     # L = dp/dx: one sweep per coordinate over every position at once, with q' = J_ik e_j.
     points = [pos for term in terms for pos in term.positions if pos is not None]
