@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 
 from symrep.models.motion_simulator import MotionSimulator
+from symrep.oracles.closed_loop import closed_loop
 
 
 def _crank_rotation(theta):
@@ -57,14 +58,8 @@ class PinocchioMotionSimulator:
                 pitch, pin.SE3(np.eye(3), np.array(leg.c)), pin.ReferenceFrame.LOCAL))
             self.cranks.append(crank)
             self.rods.append(rod)
-        self.model, self.data = pm, pm.createData()
-        self.constraints = pin.StdVec_RigidConstraintModel()
-        for c in constraints:
-            self.constraints.append(c)
-        self.constraint_datas = pin.StdVec_RigidConstraintData()
-        for c in self.constraints:
-            self.constraint_datas.append(c.createData())
-        pin.initConstraintDynamics(self.model, self.data, self.constraints, self.constraint_datas)
+        self.model = pm
+        self.data, self.constraints, self.constraint_datas = closed_loop(pm, constraints)
 
     def _points(self, pose, theta):
         R = pin.AngleAxis(pose[0], np.array([1.0, 0, 0])).toRotationMatrix() @ \

@@ -26,6 +26,7 @@ import numpy as np
 import pinocchio as pin
 
 from symrep.models.transmission_field import direct_drive
+from symrep.oracles.closed_loop import closed_loop
 
 _AXES = {"x": 0, "y": 1, "z": 2, "roll": 0, "pitch": 1, "yaw": 2}
 _PRISMATIC = (pin.JointModelPX, pin.JointModelPY, pin.JointModelPZ)
@@ -90,14 +91,8 @@ class PinocchioPlatform:
         for joint, value in self._armature:
             armature[pm.idx_vs[joint]] = value
         pm.armature = armature
-        self.model, self.data = pm, pm.createData()
-        self.constraints = pin.StdVec_RigidConstraintModel()
-        for c in constraints:
-            self.constraints.append(c)
-        self.constraint_datas = pin.StdVec_RigidConstraintData()
-        for c in self.constraints:
-            self.constraint_datas.append(c.createData())
-        pin.initConstraintDynamics(self.model, self.data, self.constraints, self.constraint_datas)
+        self.model = pm
+        self.data, self.constraints, self.constraint_datas = closed_loop(pm, constraints)
 
     def _platform_chain(self, pm, model):
         """One joint per free coordinate; returns their ids in ``model.free`` order."""

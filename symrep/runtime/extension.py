@@ -44,7 +44,8 @@ def compiler():
 def build_signature():
     """Everything besides the emitted sources that changes the built module (part of the cache key)."""
     return "\n".join([__version__, (TEMPLATE_DIR / TEMPLATE).read_text(), compiler(), *EXTENSION_CFLAGS,
-                      f"threads {MAX_THREADS} {MIN_ROWS_PER_THREAD} {BLOCK_ROWS}", sys.version, np.__version__, sysconfig.get_config_var("EXT_SUFFIX") or ""])
+                      f"threads {MAX_THREADS} {MIN_ROWS_PER_THREAD} {BLOCK_ROWS}", sys.version, np.__version__,
+                      sysconfig.get_config_var("EXT_SUFFIX") or ""])
 
 
 def _port_context(port):
