@@ -1,7 +1,17 @@
-"""What every closed-loop pinocchio oracle does once its tree is built: the constraint vectors and
-their data, initialised for ``pinocchio.constraintDynamics``."""
+"""What the closed-loop pinocchio oracles share: the constraint vectors and their data, initialised
+for ``pinocchio.constraintDynamics``, and the rotation that aligns a rod body with its rod."""
 
+import numpy as np
 import pinocchio as pin
+
+
+def rotation_taking(a, b):
+    """The rotation about a x b taking unit vector a to unit vector b (no spin about b)."""
+    axis = np.cross(a, b)
+    s, c = np.linalg.norm(axis), float(a @ b)
+    if s < 1e-15:
+        return np.eye(3)
+    return pin.AngleAxis(np.arctan2(s, c), axis / s).toRotationMatrix()
 
 
 def closed_loop(model, constraints):

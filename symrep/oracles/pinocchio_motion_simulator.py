@@ -11,20 +11,11 @@ import numpy as np
 import pinocchio as pin
 
 from symrep.models.motion_simulator import MotionSimulator
-from symrep.oracles.closed_loop import closed_loop
+from symrep.oracles.closed_loop import closed_loop, rotation_taking
 
 
 def _crank_rotation(theta):
     return pin.AngleAxis(theta, np.array([0.0, -1.0, 0.0])).toRotationMatrix()
-
-
-def _rotation_taking(a, b):
-    """The rotation about a x b taking unit vector a to unit vector b (no spin about b)."""
-    axis = np.cross(a, b)
-    s, c = np.linalg.norm(axis), float(a @ b)
-    if s < 1e-15:
-        return np.eye(3)
-    return pin.AngleAxis(np.arctan2(s, c), axis / s).toRotationMatrix()
 
 
 class PinocchioMotionSimulator:
@@ -92,7 +83,7 @@ class PinocchioMotionSimulator:
             q[m.idx_qs[crank]] = theta[k]
             v[m.idx_vs[crank]] = theta_rate[k]
             d = (C - B) / np.linalg.norm(C - B)
-            Rs = _rotation_taking(np.array([1.0, 0, 0]), Rc.T @ d)
+            Rs = rotation_taking(np.array([1.0, 0, 0]), Rc.T @ d)
             q[m.idx_qs[rod]:m.idx_qs[rod] + 4] = pin.Quaternion(Rs).coeffs()
             B_dot = np.cross(np.array([0.0, -theta_rate[k], 0.0]), B - np.array(leg.a))
             C_dot = np.cross(omega_world, C)

@@ -26,7 +26,7 @@ import numpy as np
 import pinocchio as pin
 
 from symrep.models.transmission_field import direct_drive
-from symrep.oracles.closed_loop import closed_loop
+from symrep.oracles.closed_loop import closed_loop, rotation_taking
 
 _AXES = {"x": 0, "y": 1, "z": 2, "roll": 0, "pitch": 1, "yaw": 2}
 _PRISMATIC = (pin.JointModelPX, pin.JointModelPY, pin.JointModelPZ)
@@ -47,15 +47,6 @@ def _frame_with_z(direction):
     x = np.cross(helper, z)
     x /= np.linalg.norm(x)
     return np.column_stack([x, np.cross(z, x), z])
-
-
-def _rotation_taking(a, b):
-    """The rotation about a x b taking unit vector a to unit vector b (no spin about b)."""
-    axis = np.cross(a, b)
-    s, c = np.linalg.norm(axis), float(a @ b)
-    if s < 1e-15:
-        return np.eye(3)
-    return pin.AngleAxis(np.arctan2(s, c), axis / s).toRotationMatrix()
 
 
 def _unit(v):
@@ -221,7 +212,7 @@ class PinocchioPlatform:
         theta_dot = (rod @ C_dot) / (rod @ tangent)
         B_dot = theta_dot * tangent
         Rc = data["frame"] @ _rotation(2, theta)
-        Rs = _rotation_taking(np.array([1.0, 0, 0]), Rc.T @ rod)
+        Rs = rotation_taking(np.array([1.0, 0, 0]), Rc.T @ rod)
         omega_rod = np.cross(rod, (C_dot - B_dot) / s)          # no spin about the rod axis
         crank, joint = data["crank"], data["rod"]
         q[m.idx_qs[crank]], v[m.idx_vs[crank]] = theta, theta_dot
