@@ -37,7 +37,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from symrep.kinematics.leg_types import rotary_leg
+from symrep.kinematics.leg_types import prismatic_leg, rotary_leg
 from symrep.kinematics.platform_closure import exact, exact_vector, motor_frame, symbolic_platform
 from symrep.mechanics.friction import friction_torque
 from symrep.mechanics.ldlt_solve import ldlt_solve
@@ -152,16 +152,18 @@ def _dot(a, b):
 
 
 def _ik_prismatic(program, leg, d, closed_form, index):
+    # The generic leg's closure, IK and stroke conditions, with its d.d bound to one program value.
+    g = prismatic_leg()
     dd = program.let(_dot(d, d))
-    if closed_form:
-        l = program.let(sp.sqrt(dd))
-    else:
-        l = sp.Symbol(f"l_{index}", real=True)
-    lo, hi = exact(leg.stroke[0]), exact(leg.stroke[1])
+    binding = {g.l_min: exact(leg.stroke[0]), g.l_max: exact(leg.stroke[1])}
+
+    def bound(expr):
+        return expr.subs(g.d.dot(g.d), dd).xreplace(binding)
+
+    l = program.let(bound(g.ik)) if closed_form else sp.Symbol(f"l_{index}", real=True)
     prefix = f"leg {index} ({leg.name})"
-    conditions = [(program.let(dd - lo**2), "SYMREP_ERR_DOMAIN", False, f"{prefix}: length >= l_min (stroke)"),
-                  (program.let(hi**2 - dd), "SYMREP_ERR_DOMAIN", False, f"{prefix}: length <= l_max (stroke)")]
-    return Actuator(leg, [l], program.let(dd - l**2), conditions)
+    conditions = [(program.let(bound(c.expr)), c.status, c.strict, f"{prefix}: {c.message}") for c in g.conditions]
+    return Actuator(leg, [l], program.let(bound(g.closure).xreplace({g.l: l})), conditions)
 
 
 def _ik_rotary(program, leg, d, closed_form, index):
