@@ -11,8 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from symrep.runtime.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction, build_lock
 from symrep.codegen.status import STATUSES
+
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
 
 PROGRAM = Path(__file__).with_name("c") / "installed_library_user.c"
 
@@ -20,8 +22,9 @@ PROGRAM = Path(__file__).with_name("c") / "installed_library_user.c"
 @pytest.fixture(scope="module")
 def prefix(tmp_path_factory):
     root = tmp_path_factory.mktemp("prefix")
-    subprocess.run(["make", "-s", "-C", str(GENERATED), "install", f"PREFIX={root}"], check=True,
-                   capture_output=True)
+    with build_lock(GENERATED):   # `install` builds generated/build, as other test files do
+        subprocess.run(["make", "-s", "-C", str(GENERATED), "install", f"PREFIX={root}"], check=True,
+                       capture_output=True)
     return root
 
 

@@ -17,6 +17,8 @@ from symrep.codegen import fuzz_driver
 from symrep.codegen.status import BY_NAME
 from symrep.runtime.native import GENERATED, manifest
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 ITERATIONS = 4
 SPECIAL_VALUES = 9
 OK, NONFINITE_INPUT, ARGUMENT = (BY_NAME[n].value for n in

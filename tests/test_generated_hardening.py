@@ -14,6 +14,8 @@ from symrep.apps.fuzzy_repetitive.native import builtin_config, library, structu
 from symrep.codegen.status import BY_NAME, status_name
 from symrep.runtime.native import GENERATED, NativeFunction, load_library, manifest
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 INT_MAX = 2**31 - 1
 ARGUMENT = BY_NAME["SYMREP_ERR_ARGUMENT"].value
 

@@ -14,6 +14,8 @@ import pytest
 from symrep.codegen.files import read_tree
 from symrep.runtime.native import GENERATED, load_library
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 
 @pytest.fixture(scope="module")
 def fresh_emit(tmp_path_factory):

@@ -9,6 +9,8 @@ from symrep.cli.check import all_obligations
 from symrep.proofs.exact import zero_residual
 from symrep.proofs.obligation import PROVED, REFUTED_AS_EXPECTED, discharge
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 ERRATA = {"hinf_pid_bound_40_printed", "hinf_pid_tuning_rules_42_printed",
           "hinf_pid_always_stable_printed",
           *(f"hinf_pid_cost_factorisation_46_printed_n{n}" for n in hinf_pid.JOINT_COUNTS)}

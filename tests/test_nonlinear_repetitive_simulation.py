@@ -10,6 +10,8 @@ from symrep.cli.main import main
 from symrep.errors import SymrepError
 from symrep.apps.nonlinear_repetitive.reproduction import simulate
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 
 @pytest.fixture(scope="module")
 def result(tmp_path_factory):

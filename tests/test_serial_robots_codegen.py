@@ -18,6 +18,8 @@ from symrep.codegen.units.serial_robot import build_unit
 from symrep.models import load_model
 from symrep.oracles.serial_robot_cross_check import QUANTITIES, cross_check_serial_robot
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 HERE = Path(__file__).resolve().parent
 ROBOTS = ("panda", "ur5", "puma560", str(HERE / "data" / "tilted_arm.toml"))
 # Norm-relative, generated vs pinocchio (scales for C(q, v) and d tau/dq: see the oracle module).

@@ -33,6 +33,8 @@ from symrep.codegen.files import write_tree
 from symrep.kinds import emission_units
 from symrep.runtime.native import GENERATED, build_library
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 BOUNDS = {"fuzzy_repetitive_perturbed_fixed": 1e-3, "fuzzy_repetitive_perturbed_fuzzy": 5e-2, "pendulum": 1e-3}
 
 

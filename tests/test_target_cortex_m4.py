@@ -19,6 +19,8 @@ from symrep.runtime import cortex_m4_run as target
 from symrep.runtime import target_test_data as data
 from symrep.runtime.native import GENERATED, build_library
 
+pytestmark = pytest.mark.slow   # minutes: scheduled first (tests/conftest.py)
+
 LIBM_BOUND = 1e-14
 
 

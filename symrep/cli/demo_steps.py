@@ -11,7 +11,7 @@ from symrep.codegen.emit import render_tree
 from symrep.codegen.files import write_tree
 from symrep.errors import SymrepError
 from symrep.proofs.obligation import PASSING, discharge
-from symrep.runtime.native import GENERATED, build_library
+from symrep.runtime.native import GENERATED, build_library, build_lock
 
 
 def prove():
@@ -47,7 +47,8 @@ def build():
     rows = [("host C library", f"{library.relative_to(GENERATED.parent)} "
              "(-std=c99 -Wall -Wextra -Werror -pedantic -O2)")]
     if shutil.which("arm-none-eabi-gcc"):
-        result = subprocess.run(["make", "-s", "-C", str(GENERATED), "size"], capture_output=True, text=True)
+        with build_lock(GENERATED):
+            result = subprocess.run(["make", "-s", "-C", str(GENERATED), "size"], capture_output=True, text=True)
         if result.returncode != 0:
             raise SymrepError(f"Cortex-M4F build failed:\n{result.stderr}")
         total = result.stdout.strip().splitlines()[-1].split()

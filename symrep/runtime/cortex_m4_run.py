@@ -6,6 +6,7 @@ import subprocess
 from pathlib import Path
 
 from symrep.errors import SymrepError
+from symrep.runtime.native import build_lock
 
 QEMU = "qemu-system-arm"
 CROSS = "arm-none-eabi-gcc"
@@ -27,7 +28,8 @@ def make(generated_dir, target, data_file, build_dir, extra=()):
     """``make -C generated_dir target TEST_DATA=... TEST_BUILD=...``; returns stdout."""
     command = ["make", "-s", "-C", str(generated_dir), target, f"TEST_DATA={Path(data_file).resolve()}",
                f"TEST_BUILD={Path(build_dir).resolve()}", *extra]
-    result = subprocess.run(command, capture_output=True, text=True)
+    with build_lock(generated_dir):   # the library part lands in generated_dir/build
+        result = subprocess.run(command, capture_output=True, text=True)
     if result.returncode != 0:
         raise SymrepError(f"{' '.join(command)} failed:\n{result.stdout}{result.stderr}")
     return result.stdout

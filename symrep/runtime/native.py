@@ -5,8 +5,10 @@ generated Makefile, i.e. with exactly the flags a user's build gets.
 """
 
 import ctypes
+import fcntl
 import json
 import subprocess
+from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
 
@@ -18,10 +20,28 @@ from symrep.errors import SymrepError
 GENERATED = Path(__file__).resolve().parents[2] / "generated"
 
 
+@contextmanager
+def build_lock(generated_dir=GENERATED):
+    """Hold an exclusive lock on ``generated_dir/build`` while the block runs.
+
+    Two processes running ``make`` on one tree at once (parallel test workers, two simulations
+    started together) would write the same object files at the same time; with the lock the
+    second waits and then finds everything up to date. The lock file lives in ``build/``, which
+    ``make`` creates anyway and the emitted tree does not contain.
+    """
+    build = Path(generated_dir) / "build"
+    build.mkdir(parents=True, exist_ok=True)
+    with open(build / ".lock", "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)   # released when the file is closed
+        yield
+
+
 def build_library(generated_dir=GENERATED):
-    """Run ``make -C generated_dir`` and return the path of ``build/libsymrep.so``."""
+    """Run ``make -C generated_dir`` (under :func:`build_lock`) and return the path of
+    ``build/libsymrep.so``."""
     generated_dir = Path(generated_dir)
-    result = subprocess.run(["make", "-s", "-C", str(generated_dir)], capture_output=True, text=True)
+    with build_lock(generated_dir):
+        result = subprocess.run(["make", "-s", "-C", str(generated_dir)], capture_output=True, text=True)
     if result.returncode != 0:
         raise SymrepError(f"building {generated_dir} failed:\n{result.stdout}{result.stderr}")
     return generated_dir / "build" / "libsymrep.so"
