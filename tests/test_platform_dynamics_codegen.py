@@ -1,6 +1,7 @@
-"""Generated platform dynamics (c/<model>_dynamics.{c,h} of the committed generated/ tree): C vs
-CasADi vs the symbolic program evaluated at 30 digits, 1e-12 relative; status codes with outputs
-untouched outside the domain."""
+"""Generated platform dynamics (c/<model>_dynamics{,_solve}.{c,h} of the committed generated/ tree):
+C vs CasADi vs the symbolic program evaluated at 30 digits, 1e-12 relative (the inverse and forward
+dynamics: C composed of the generated functions, CasADi and the reference the whole program);
+status codes with outputs untouched outside the domain."""
 
 from pathlib import Path
 
@@ -11,7 +12,7 @@ import sympy as sp
 
 from symrep.codegen.units.platform_mechanism import platform_dynamics_functions
 from symrep.models import load_model
-from symrep.runtime.native import GENERATED, NativeFunction
+from symrep.runtime.native import GENERATED, NativeFunction, manifest
 
 MODELS = ("hong_simulator", "stewart_6ups")     # one RSS and one UPS mechanism (compile and 30-digit cost)
 RTOL = 1e-12
@@ -57,6 +58,28 @@ def test_generated_dynamics_match_casadi_and_the_symbolic_program(name):
                 c, cas = np.ravel(c), np.ravel(cas.reshape(port.shape))   # CasADi: column-major DM
                 assert _relative(c, ref) < RTOL, (spec.name, port.name)
                 assert _relative(cas, ref) < RTOL, (spec.name, port.name)
+        # the friction the composed inverse and forward dynamics call, at the actuator rates
+        (q_dot, _, _), _ = NativeFunction(f"{name}_actuator_rates")(x, xd)
+        spec = specs[f"{name}_friction"]
+        (tau_f,), status = NativeFunction(spec.name)(q_dot)
+        assert status == "SYMREP_OK" and _relative(tau_f, _symbolic(spec, [q_dot])[0]) < RTOL
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_inverse_and_forward_dynamics_are_composed_in_c(name):
+    """Their C calls the generated M_x, C_x, g_x, J_ik and tau_f (the manifest says which) and has
+    no straight-line program of its own; <name>_dynamics.h still declares them (it includes the
+    composed header)."""
+    unit = manifest()["units"][f"{name}_dynamics"]
+    group = unit["composed"]
+    assert [f["name"] for f in group["functions"]] == [f"{name}_inverse_dynamics", f"{name}_forward_dynamics"]
+    source = (Path(GENERATED) / group["source"]).read_text()
+    straight_line = (Path(GENERATED) / unit["source"]).read_text()
+    for entry in group["functions"]:
+        assert entry["calls"] == [f"{name}_dynamics", f"{name}_actuator_rates", f"{name}_friction"]
+        assert f"int {entry['c_symbol']}(" in source and f"int {entry['c_symbol']}(" not in straight_line
+        assert all(f"{call}(" in source for call in entry["calls"])
+    assert f'#include "{Path(group["header"]).name}"' in (Path(GENERATED) / unit["header"]).read_text()
 
 
 def test_out_of_stroke_pose_is_a_domain_error_with_outputs_untouched():

@@ -20,19 +20,26 @@ def _port(port):
     return record
 
 
+def spec_entry(spec, model, unit_name, header=None):
+    """Manifest record of the ABI of one function described by a FunctionSpec of ``model``, in the
+    unit ``unit_name``: ports, conditions, files (``header`` defaults to the unit's)."""
+    return {
+        "name": spec.name, "c_symbol": spec.name, "model": model, "unit": unit_name,
+        "header": header or f"c/{unit_name}.h", "casadi_file": f"casadi/{spec.name}.casadi",
+        "doc": spec.doc, "inputs": [_port(p) for p in spec.inputs],
+        "outputs": [_port(p) for p in spec.outputs],
+        "conditions": [{"status": c.status, "message": c.message} for c in spec.conditions],
+        "precision": spec.precision,
+    }
+
+
 def function_entry(unit, lowered):
     """Manifest record of one lowered function (with the measured error of its single-precision
     version when there is one, see symrep.codegen.precision)."""
     spec = lowered.spec
     measured = recorded().get(spec.name)
     return {**({"single_precision_error": measured} if measured else {}),
-        "name": spec.name, "c_symbol": spec.name, "model": unit.model, "unit": unit.name,
-        "header": f"c/{unit.name}.h", "casadi_file": f"casadi/{spec.name}.casadi",
-        "doc": spec.doc, "inputs": [_port(p) for p in spec.inputs],
-        "outputs": [_port(p) for p in spec.outputs],
-        "conditions": [{"status": c.status, "message": c.message} for c in spec.conditions],
-        "op_count": lowered.op_count, "op_split": lowered.op_split, "precision": spec.precision,
-    }
+            **spec_entry(spec, unit.model, unit.name), "op_count": lowered.op_count, "op_split": lowered.op_split}
 
 
 def manifest_text(units_lowered, files=(), renamed_from=None):

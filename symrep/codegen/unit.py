@@ -26,6 +26,10 @@ class EmitUnit:
         own templates); they are written, listed and staleness-checked like the rest.
     extra_manifest : dict
         Further manifest entries of this unit (e.g. controller state structs).
+    includes : tuple of str
+        Headers (file names in ``c/``) that the unit's header includes: the declarations of
+        functions rendered from the unit's own templates (``extra_files``) that callers expect
+        next to its generated ones (e.g. the composed platform inverse and forward dynamics).
     """
 
     name: str
@@ -36,3 +40,4 @@ class EmitUnit:
     parameters: dict
     extra_files: dict = field(default_factory=dict)
     extra_manifest: dict = field(default_factory=dict)
+    includes: tuple = ()

@@ -2,9 +2,11 @@
 the loop closure with A = df/dpose and B = df/dq, the inverse Jacobian (FunctionSpecs through the
 core backends), and the damped-Newton forward kinematics and forward Jacobian rendered from
 ``templates/c/platform_solve.{c,h}.jinja`` (CasADi: the same Newton unrolled, see
-:func:`forward_kinematics_casadi`); the dynamics in the pose coordinates, inverse and forward
-dynamics (straight-line programs of :mod:`symrep.mechanics.platform_dynamics`, their own unit
-``c/<name>_dynamics.{c,h}``)."""
+:func:`forward_kinematics_casadi`); the dynamics in the pose coordinates, the actuator rates and
+the actuator friction (straight-line programs of :mod:`symrep.mechanics.platform_dynamics`, their
+own unit ``c/<name>_dynamics.{c,h}``), and the inverse and forward dynamics composed of those in
+C (``templates/c/platform_dynamics_solve.{c,h}.jinja``: the generated calls, then an LDL^T in
+loops) while their CasADi files keep the whole symbolic program (:func:`build_dynamics_unit`)."""
 
 from functools import lru_cache
 
@@ -14,11 +16,13 @@ import sympy as sp
 from symrep.codegen.casadi_backend import casadi_function, serialized
 from symrep.codegen.emit import banner_context
 from symrep.codegen.function_spec import DomainCondition, FunctionSpec, Port
+from symrep.codegen.manifest import spec_entry
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
-from symrep.kinematics.platform_closure import symbolic_platform
+from symrep.kinematics.platform_closure import exact, symbolic_platform
 from symrep.kinematics.platform_ik import ik
+from symrep.mechanics.friction import friction_torque
 from symrep.mechanics.platform_dynamics import derive_platform_dynamics
 from symrep.models import load_model
 from symrep.models.platform_mechanism import CONVENTIONS
@@ -28,6 +32,9 @@ STEP_TOLERANCE = 1e-8        # m or rad: the step after which the error is ~K 1e
 RESIDUAL_TOLERANCE = 1e-12   # m^2, |f_i| at the returned pose
 MAX_STEP = 0.25              # m or rad, damping bound of one Newton step
 CHORD_TOLERANCE = 1e-13      # m or rad: estimated error theta / (1 - theta) |step| after a chord step
+# Dynamics functions whose C is composed of the generated ones (templates/c/platform_dynamics_solve.c.jinja)
+# rather than lowered from their own straight-line programs, which re-derive M_x, C_x, g_x and J_ik.
+COMPOSED = ("inverse_dynamics", "forward_dynamics")
 
 
 def pose_port(sim, example=None, ranges=None):
@@ -247,10 +254,19 @@ def platform_dynamics_functions(model):
          Port("J_ik", matrix(dyn.J_ik), "actuator unit per pose unit", "dq/dpose"),
          Port("q_acc_bias", matrix(dyn.bias), "rad/s^2 or m/s^2", "J_ik' x'")),
         program, conditions)
+    q_dot = sp.Matrix(sp.symbols(f"q_dot1:{n + 1}", real=True))
+    coefficients = [(exact(leg.friction.coulomb), exact(leg.friction.viscous)) for leg in model.legs]
+    specs[f"{p}_friction"] = FunctionSpec(
+        f"{p}_friction", model.name,
+        "Actuator friction tau_f = F_c sign(q') + F_v q' per leg, joint side (the tau_f(J_ik x') of the dynamics).",
+        (Port("q_dot", q_dot, "rad/s or m/s", "actuator rates q'", tuple([0.0] * n)),),
+        (Port("tau_f", friction_torque(q_dot, coefficients), "N m or N", "friction force per leg, joint side"),))
+    # The inverse and forward dynamics as whole programs: the definition (the CasADi files, and the
+    # reference of the composed C in the tests); the C calls the three functions above instead.
     tau_out, pivots = dyn.inverse_dynamics(list(acc))
     specs[f"{p}_inverse_dynamics"] = _dynamics_spec(
         f"{p}_inverse_dynamics", model,
-        "Actuator forces tau = J_ik^-T (M_x x'' + C_x x' + g_x) + tau_f(J_ik x'); the solve is a generated "
+        "Actuator forces tau = J_ik^-T (M_x x'' + C_x x' + g_x) + tau_f(J_ik x'); the solve is an "
         "LDL^T of J_ik J_ik^T ((J_ik J_ik^T) tau' = J_ik h), SYMREP_ERR_SINGULAR at a non-positive pivot.",
         (pose_in, rate_in, acc_in), (Port("tau", matrix(tau_out), "N m or N", "actuator forces, joint side"),),
         program, conditions + tuple(DomainCondition(d, "SYMREP_ERR_SINGULAR", f"LDL^T pivot {k} of J_ik J_ik^T > 0",
@@ -258,7 +274,7 @@ def platform_dynamics_functions(model):
     acc_out, pivots = dyn.forward_dynamics(list(tau))
     specs[f"{p}_forward_dynamics"] = _dynamics_spec(
         f"{p}_forward_dynamics", model,
-        "Pose accelerations x'' = M_x^-1 (J_ik^T (tau - tau_f(J_ik x')) - C_x x' - g_x) at a pose, by a generated "
+        "Pose accelerations x'' = M_x^-1 (J_ik^T (tau - tau_f(J_ik x')) - C_x x' - g_x) at a pose, by an "
         "LDL^T of M_x, SYMREP_ERR_SINGULAR at a non-positive pivot.",
         (pose_in, rate_in, tau_in), (Port("pose_acc", matrix(acc_out), acceleration, "pose accelerations x''"),),
         program, conditions + tuple(DomainCondition(d, "SYMREP_ERR_SINGULAR", f"LDL^T pivot {k} of M_x > 0", True)
@@ -289,13 +305,41 @@ def build_unit(model_ref):
 
 
 def build_dynamics_unit(model_ref):
-    """The :class:`EmitUnit` ``c/<name>_dynamics.{c,h}``: pose-space dynamics, actuator rates,
-    inverse and forward dynamics (straight-line programs, no further CSE)."""
+    """The :class:`EmitUnit` ``c/<name>_dynamics.{c,h}``: pose-space dynamics, actuator rates and
+    friction (straight-line programs, no further CSE), with the inverse and forward dynamics in
+    ``c/<name>_dynamics_solve.{c,h}`` (declared through ``<name>_dynamics.h`` too).
+
+    Their C is composed (``templates/c/platform_dynamics_solve.c.jinja``): it calls the three
+    generated functions and solves with an LDL^T in loops, instead of a straight-line program that
+    would derive M_x, C_x, g_x and J_ik once more in each (two thirds of the unit's C, and of its
+    compile time, before). Their CasADi files are still the whole symbolic programs of
+    :func:`platform_dynamics_functions` (one expression graph each), which the tests compare the
+    composed C with."""
     model = load_model(model_ref)
     specs = platform_dynamics_functions(model)
-    return EmitUnit(name=f"{model.name}_dynamics", model=model.name, origin=origin_of(model),
+    p, unit_name = model.name, f"{model.name}_dynamics"
+    origin = origin_of(model)
+    composed = {f"{p}_{short}": specs[f"{p}_{short}"] for short in COMPOSED}
+    calls = [f"{p}_dynamics", f"{p}_actuator_rates", f"{p}_friction"]
+    header, source = f"{unit_name}_solve.h", f"{unit_name}_solve.c"
+    solved = {"inverse_dynamics": "J_ik J_ik^T", "forward_dynamics": "M_x"}
+    functions = {short: {"name": f"{p}_{short}", "spec": specs[f"{p}_{short}"],
+                         "operations": f"those of {', '.join(calls)} ({unit_name}.h), then products and an "
+                                       f"LDL^T of {solved[short]} in loops"} for short in COMPOSED}
+    context = {"model": p, "n": len(model.legs), "guard": f"SYMREP_{unit_name.upper()}_SOLVE_H",
+               "header": header, "dynamics_header": f"{unit_name}.h", "dynamics": calls[0], "rates": calls[1],
+               "friction": calls[2], "functions": list(functions.values()),
+               "inverse": functions["inverse_dynamics"], "forward": functions["forward_dynamics"]}
+    files = {f"c/{header}": render("c/platform_dynamics_solve.h.jinja", **context, **banner_context(header, origin)),
+             f"c/{source}": render("c/platform_dynamics_solve.c.jinja", **context, **banner_context(source, origin))}
+    files.update({f"casadi/{name}.casadi": serialized(casadi_function(spec)) for name, spec in composed.items()})
+    entries = [{**spec_entry(spec, model.name, unit_name, f"c/{header}"), "calls": calls} for spec in composed.values()]
+    return EmitUnit(name=unit_name, model=model.name, origin=origin,
                     description=f"{model.description}: dynamics in the pose coordinates and the actuators",
-                    functions=list(specs.values()), parameters={})
+                    functions=[spec for name, spec in specs.items() if name not in composed], parameters={},
+                    extra_files=files, includes=(header,),
+                    extra_manifest={"composed": {"header": f"c/{header}", "source": f"c/{source}",
+                                                 "functions": entries}})
 
 
 def build_units(model_ref):
