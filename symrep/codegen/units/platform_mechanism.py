@@ -215,7 +215,11 @@ def _pose_units(model):
 
 @lru_cache(maxsize=None)
 def platform_dynamics_functions(model):
-    """FunctionSpecs ``{name: spec}`` of the dynamics of ``model`` (pose space and actuators).
+    """FunctionSpecs ``{name: spec}`` of the dynamics of ``model`` (pose space and actuators):
+    ``<p>_dynamics``, ``<p>_actuator_rates``, ``<p>_friction`` (emitted as they are) and
+    ``<p>_inverse_dynamics``, ``<p>_forward_dynamics`` as whole programs (their CasADi files; their
+    C is composed of the first three, see :func:`build_dynamics_unit`, with the same ports and
+    conditions).
 
     Layouts: ``M``, ``C``, ``J_ik`` row-major n x n over the free pose coordinates (and the legs,
     rows of J_ik); ``g``, ``tau`` vectors. Units per pose coordinate: m or rad (position), N or
