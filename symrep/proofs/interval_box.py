@@ -23,6 +23,8 @@ import numpy as np
 import sympy as sp
 from mpmath import iv
 
+from symrep.algebra.interval_arrays import CentredForm, add, mul
+
 _NAMESPACE = {"sin": iv.sin, "cos": iv.cos, "sqrt": iv.sqrt, "atan2": None,
               "mpf": lambda value: iv.mpf(mpmath.mpf(value) if isinstance(value, tuple) else value)}
 
@@ -128,75 +130,141 @@ def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000, max
             return min(lows)
         return None
 
-    return _bisect(box, test, max_boxes, min, float("inf"), max_seconds)
+    return _bisect(box, lambda boxes: [test(b) for b in boxes], max_boxes, min, float("inf"), max_seconds)
 
 
-def _bisect(box, test, max_boxes, combine, start, max_seconds=None):
-    """Depth-first bisection of ``box``: ``test(sub_box)`` returns a figure when the sub-box
-    passes (combined into ``worst`` by ``combine``), None to split it (widest scaled side).
+def _bisect(box, test, max_boxes, combine, start, max_seconds=None, batch=1):
+    """Depth-first bisection of ``box``: ``test(sub_boxes)`` returns, per sub-box, a figure when
+    it passes (combined into ``worst`` by ``combine``) or None to split it (widest scaled side);
+    up to ``batch`` boxes from the top of the stack are tested per call (vectorised tests).
     Stops undecided past ``max_boxes`` boxes or ``max_seconds`` of wall time."""
     scale = [max(hi - lo, 1e-300) for lo, hi in box]
     stack, boxes, worst, certified, depth = [(tuple(box), 0)], 0, start, 0, 0
     deadline = None if max_seconds is None else time.monotonic() + max_seconds
     while stack:
-        current, level = stack.pop()
-        depth = max(depth, level)
-        boxes += 1
-        limit = (f"the limit of {max_boxes} boxes" if boxes > max_boxes else
+        limit = (f"the limit of {max_boxes} boxes" if boxes >= max_boxes else
                  f"the time limit of {max_seconds:g} s" if deadline is not None and time.monotonic() > deadline
                  else "")
         if limit:
-            return BoxResult(False, boxes, worst, current, certified, len(stack) + 1, depth, limit)
-        figure = test(current)
-        if figure is None:
-            stack.extend((half, level + 1) for half in _split(current, scale))
-            continue
-        worst = combine(worst, figure)
-        certified += 1
+            current, level = stack[-1]
+            return BoxResult(False, boxes + 1, worst, current, certified, len(stack), max(depth, level), limit)
+        chunk = stack[-min(batch, max_boxes - boxes):]
+        del stack[-len(chunk):]
+        boxes += len(chunk)
+        for (current, level), figure in zip(chunk, test([current for current, _ in chunk])):
+            depth = max(depth, level)
+            if figure is None:
+                stack.extend((half, level + 1) for half in _split(current, scale))
+                continue
+            worst = combine(worst, figure)
+            certified += 1
     return BoxResult(True, boxes, worst, None, certified, 0, depth)
 
 
 _UNIT = 2.0**-53
 
 
-def _residual_norm(C, values, n):
-    """Upper bound of ``||I - C [M]||_inf`` for interval entries ``values`` (row-major).
-
-    Midpoint-radius arithmetic in doubles: ``[M] within Mc +- Mr`` (endpoints are doubles, the
-    radius rounded up), ``|I - C M| <= |I - C Mc| + |C| Mr`` and the rounding of the float products
-    bounded a priori by ``gamma_{n+2} (|C| |Mc| + |C| Mr)`` (Higham, Accuracy and Stability,
-    Lemma 3.5), with a further factor 1 + 1e-12 on the sum.
-    """
-    lo = np.array([float(mpmath.mpf(v.a)) for v in values]).reshape(n, n)
-    hi = np.array([float(mpmath.mpf(v.b)) for v in values]).reshape(n, n)
+def _mid_rad(lo, hi):
+    """Midpoints and radii (rounded up) of interval arrays: ``[lo, hi] within mid +- rad``."""
     mid = (lo + hi) / 2
-    rad = np.nextafter(np.maximum(hi - mid, mid - lo), np.inf)
+    return mid, np.nextafter(np.maximum(hi - mid, mid - lo), np.inf)
+
+
+def _residual_bound(C, lo, hi, gamma):
+    """Entrywise upper bound of ``|I - C M|`` over ``M in [lo, hi]`` (batched (boxes, n, n)):
+    ``|I - C Mc| + |C| Mr`` in midpoint-radius form, plus the rounding of the float products,
+    bounded a priori by ``gamma (|C| |Mc| + |C| Mr + 1)`` (Higham, Accuracy and Stability,
+    Lemma 3.5; the 1 covers the subtraction from I)."""
+    mid, rad = _mid_rad(lo, hi)
     absC = np.abs(C)
-    E = np.abs(np.eye(n) - C @ mid) + absC @ rad
-    gamma = (n + 2) * _UNIT / (1 - (n + 2) * _UNIT)
-    bound = E + gamma * (absC @ np.abs(mid) + absC @ rad + 1.0)
-    return float(np.max(bound.sum(axis=1)) * (1 + 1e-12))
+    return np.abs(np.eye(C.shape[-1]) - C @ mid) + absC @ rad + gamma * (absC @ np.abs(mid) + absC @ rad + 1.0)
 
 
-def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None):
+def _product_bound(C, lo, hi, gamma):
+    """Entrywise upper bound of ``|C M|`` over ``M in [lo, hi]`` (as :func:`_residual_bound`)."""
+    mid, rad = _mid_rad(lo, hi)
+    absC = np.abs(C)
+    return np.abs(C @ mid) + absC @ rad + gamma * (absC @ np.abs(mid) + absC @ rad)
+
+
+def _inverses(mid):
+    """Float inverses of a batch of matrices (the preconditioners) and which ones exist."""
+    usable = np.all(np.isfinite(mid), axis=(1, 2))
+    safe = np.where(usable[:, None, None], mid, np.eye(mid.shape[-1]))
+    try:
+        return np.linalg.inv(safe), usable
+    except np.linalg.LinAlgError:
+        inverses = np.empty_like(safe)
+        for k, matrix in enumerate(safe):
+            try:
+                inverses[k] = np.linalg.inv(matrix)
+            except np.linalg.LinAlgError:
+                inverses[k], usable[k] = np.eye(len(matrix)), False
+        return inverses, usable
+
+
+def _square(values, n):
+    """(n*n, boxes) row-major entries -> (boxes, n, n)."""
+    return values.T.reshape(-1, n, n)
+
+
+def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None, implicit=None, batch=64):
     """Prove the square ``matrix`` (sympy) non-singular at every point of ``box`` (limits as in
-    :func:`certify_positive`)."""
-    n = matrix.shape[0]
-    # Natural extension only: for the Jacobians of the shipped models the mean-value form costs
-    # more per box than it saves in boxes.
-    fn = Enclosure(symbols, list(matrix), mean_value=False)
-    midpoint = sp.lambdify(list(symbols), matrix, "numpy")
+    :func:`certify_positive`).
 
-    def test(current):
-        center = [(lo + hi) / 2 for lo, hi in current]
-        try:
-            C = np.linalg.inv(np.array(midpoint(*center), dtype=float))
-        except np.linalg.LinAlgError:
-            return None
-        values = fn(current)
-        if values is None:
-            return None
-        norm = _residual_norm(C, values, n)
-        return norm if norm < 1 else None
+    Per sub-box X (centre c, half-widths r_j), with ``C`` the float inverse of the matrix at the
+    centre, ``|I - C M(x)|`` is bounded entrywise by the smaller of the natural extension's
+    ``|I - C [M](X)|`` and the preconditioned centred form ``|I - C [M](c)| + sum_j r_j |C [T_j]|``,
+    ``T_j`` an enclosure of ``dM/dx_j`` over X; a row-sum norm < 1 certifies the box.
 
-    return _bisect(box, test, max_boxes, max, 0.0, max_seconds)
+    ``implicit`` (optional, e.g. :class:`symrep.proofs.crank_enclosure.CrankEnclosure`): the
+    matrix also contains the symbols ``implicit.symbols``, functions of the box's symbols given
+    implicitly; ``implicit(lo, hi)`` returns ``(ok, lo, hi, mid)`` enclosures of them over boxes
+    (rows: symbols; columns: boxes) and ``implicit.slopes(lo, hi, t_lo, t_hi)`` enclosures of
+    their derivatives. The matrix is then enclosed over ``X x Theta(X)`` and the total derivative
+    ``T_j = dM/dx_j + sum_i dM/dtheta_i dtheta_i/dx_j`` (chain rule along the implicit functions,
+    C^1 on X) enters the centred form, with ``M(c)`` over ``c x Theta(c)``. ``batch`` boxes are
+    tested per vectorised call.
+    """
+    n, d = matrix.shape[0], len(symbols)
+    extra = list(implicit.symbols) if implicit is not None else []
+    form = CentredForm(list(symbols) + extra, list(matrix))
+    gamma = (n + 2) * _UNIT / (1 - (n + 2) * _UNIT)
+
+    def test(boxes):
+        with np.errstate(invalid="ignore", over="ignore"):   # NaN / inf: the box fails, see below
+            return _test(boxes)
+
+    def _test(boxes):
+        bounds = np.array(boxes, dtype=float)              # (boxes, d, 2)
+        lo, hi = bounds[..., 0].T, bounds[..., 1].T        # (d, boxes)
+        center = (lo + hi) / 2
+        ok = np.ones(lo.shape[1], dtype=bool)
+        z_lo, z_hi, c_lo, c_hi = lo, hi, center, center
+        if implicit is not None:
+            found, t_lo, t_hi, _ = implicit(lo, hi)
+            found_c, tc_lo, tc_hi, _ = implicit(center, center)
+            ok &= found & found_c
+            z_lo, z_hi = np.vstack([lo, t_lo]), np.vstack([hi, t_hi])
+            c_lo, c_hi = np.vstack([center, tc_lo]), np.vstack([center, tc_hi])
+        at_lo, at_hi = (_square(v, n) for v in form.natural(c_lo, c_hi))
+        C, usable = _inverses((at_lo + at_hi) / 2)
+        ok &= usable
+        natural = _residual_bound(C, *(_square(v, n) for v in form.natural(z_lo, z_hi)), gamma)
+        g_lo, g_hi = form.gradient(z_lo, z_hi)            # (n*n, d + extra, boxes)
+        total = (g_lo[:, :d], g_hi[:, :d])
+        if implicit is not None:
+            s_lo, s_hi = implicit.slopes(lo, hi, t_lo, t_hi)
+            for i in range(len(extra)):
+                total = add(total, mul((g_lo[:, d + i, None], g_hi[:, d + i, None]), (s_lo[i][None], s_hi[i][None])))
+        radius = np.nextafter(np.maximum(center - lo, hi - center), np.inf)
+        centred = _residual_bound(C, at_lo, at_hi, gamma)
+        for j in range(d):
+            centred = centred + radius[j][:, None, None] * _product_bound(
+                C, _square(total[0][:, j], n), _square(total[1][:, j], n), gamma)
+        # the sums and products of non-negative doubles above: a relative 1e-10 covers their rounding
+        norms = np.max(np.minimum(natural, centred).sum(axis=2), axis=1) * (1 + 1e-10)
+        ok &= np.isfinite(norms) & (norms < 1)
+        return [float(v) if good else None for v, good in zip(norms, ok)]
+
+    return _bisect(box, test, max_boxes, max, 0.0, max_seconds, batch)

@@ -23,6 +23,7 @@ import sympy as sp
 from symrep.kinematics.leg_types import prismatic_leg, rotary_leg
 from symrep.kinematics.platform_closure import motor_frame, symbolic_platform
 from symrep.models import load_model
+from symrep.proofs.crank_enclosure import CrankEnclosure
 from symrep.proofs.exact import zero_residual
 from symrep.proofs.interval_box import certify_positive, certify_regular
 from symrep.proofs.obligation import Obligation, Verdict
@@ -59,24 +60,6 @@ def check_rotary_frame(model, index):
     return zero_residual(leg.closure - (rod.dot(rod) - leg.rod**2), "exact rational frame")
 
 
-def _ik_substituted_A(model):
-    """A(pose) with each RSS crank's cos q, sin q replaced by the IK's (X, Y) / rho^2 and each
-    prismatic q (which A does not contain) left out: the closure Jacobian along the IK."""
-    sim = symbolic_platform(model)
-    replace = {}
-    for leg in sim.legs:
-        if leg.type == "RSS":
-            g = rotary_leg(leg.branch)
-            a, b, h = leg.local
-            binding = {g.a: a, g.b: b, g.h: h, g.r: leg.crank, g.s: leg.rod}
-            rho2 = a**2 + b**2
-            replace[sp.cos(leg.q)] = g.cos_theta.xreplace(binding) / rho2
-            replace[sp.sin(leg.q)] = g.sin_theta.xreplace(binding) / rho2
-    A = sim.A.xreplace(replace)
-    left = sorted(str(s) for s in A.free_symbols if s in set(sim.q))
-    return sim, A, left
-
-
 def _box(model):
     return [tuple(r) for r in model.ranges]
 
@@ -101,11 +84,17 @@ def check_box_reachable(model):
 
 
 def check_closure_regular(model):
-    """det A(pose, q(pose)) != 0 over the declared box (intervals, strong regularity)."""
-    sim, A, left = _ik_substituted_A(model)
+    """det A(pose, q(pose)) != 0 over the declared box, q the IK's actuator values (intervals,
+    strong regularity): each RSS crank angle enters as its own interval, enclosed per box by an
+    interval Newton step on its closure (:mod:`symrep.proofs.crank_enclosure`); A does not
+    contain a prismatic leg's length."""
+    sim = symbolic_platform(model)
+    cranks = CrankEnclosure(sim)
+    left = sorted(str(s) for s in sim.A.free_symbols if s in set(sim.q) and s not in set(cranks.symbols))
     if left:
-        return Verdict(False, "?", f"A still depends on {left} after substituting the IK", decided=False)
-    result = certify_regular(list(sim.pose), A, _box(model), max_boxes=MAX_BOXES, max_seconds=MAX_SECONDS)
+        return Verdict(False, "?", f"A depends on the actuators {left}, which have no enclosure", decided=False)
+    result = certify_regular(list(sim.pose), sim.A, _box(model), max_boxes=MAX_BOXES, max_seconds=MAX_SECONDS,
+                             implicit=cranks if cranks.legs else None)
     if not result.proved:
         # an enclosure of A that contains singular matrices proves nothing either way: undecided
         return Verdict(False, "?", "intervals did not certify det A != 0: " + result.undecided_reason(
