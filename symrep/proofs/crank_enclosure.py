@@ -1,10 +1,11 @@
 """Rigorous enclosures of the IK's RSS crank angles over pose boxes, by an interval Newton step.
 
 For RSS leg i the closure ``phi_i(pose, theta)`` (:mod:`symrep.kinematics.leg_types`) involves
-its own crank angle only. Over a pose box X, with ``Theta0 = [lo, hi]`` a candidate interval and
-``m`` a point of it (both floats from the IK at the box's centre and corners: a guess, verified
-here, never trusted), let ``D`` enclose ``dphi_i/dtheta`` over ``X x Theta0`` and ``F`` enclose
-``phi_i(X, m)``; the Newton interval is ``N = m - F / D``.
+its own crank angle only. Over a pose box X, with ``Theta0 = [lo, hi]`` a candidate interval
+and ``m`` a point of it (floats: m the IK at the box's centre, the width from |phi(X, m)| over
+the slope at the centre; a guess, verified here, never trusted), let ``D`` enclose
+``dphi_i/dtheta`` over ``X x Theta0`` and ``F`` enclose ``phi_i(X, m)``; the Newton interval is
+``N = m - F / D``.
 
 Claim: if ``0 not in D`` and ``N`` is inside ``Theta0`` then, for every pose x in X,
 ``theta -> phi_i(x, theta)`` has exactly one root in ``Theta0``, and it lies in ``N``.
@@ -25,15 +26,13 @@ a multiple of 2 pi away at most; the closure Jacobian A depends on theta only th
 and sin theta, so the reporting range does not change A.
 """
 
-import itertools
-
 import numpy as np
 import sympy as sp
 
-from symrep.algebra.interval_arrays import CentredForm, IntervalArrays, add, mul, reciprocal
+from symrep.algebra.interval_arrays import CentredForm, add, mul, reciprocal
 
-# Theta0: the float IK's spread over the box's centre and corners, times this, plus the floor
-_WIDEN = 2.0
+# Theta0 = m +- delta: the first-order range of the root times this, plus the floor
+_WIDEN = 1.5
 _FLOOR = 1e-9
 
 
@@ -49,73 +48,57 @@ class CrankEnclosure:
     def __init__(self, sim):
         self.pose = list(sim.pose)
         self.legs = [leg for leg in sim.legs if leg.type == "RSS"]
-        self._closure, self._slope, self._ik, self._pose_slope = [], [], [], []
-        for leg in self.legs:
-            variables = self.pose + [leg.q]
-            self._closure.append(CentredForm(variables, [leg.closure]))
-            self._slope.append(IntervalArrays(variables, [sp.diff(leg.closure, leg.q)]))
-            self._ik.append(sp.lambdify(self.pose, leg.ik, "numpy"))
-            self._pose_slope.append(IntervalArrays(variables, [sp.diff(leg.closure, x) for x in self.pose]))
+        # per leg: phi_i and its gradient in (pose, theta_i), and the float IK (the guess)
+        self._forms = [CentredForm(self.pose + [leg.q], [leg.closure]) for leg in self.legs]
+        self._ik = [sp.lambdify(self.pose, leg.ik, "numpy") for leg in self.legs]
 
     @property
     def symbols(self):
         """The crank-angle symbols, in the order of the enclosures."""
         return [leg.q for leg in self.legs]
 
-    def _float_ik(self, k, points):
-        return np.broadcast_to(np.asarray(self._ik[k](*points), dtype=float), points.shape[1:])
-
     def __call__(self, lo, hi):
         lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
-        n = lo.shape[1]
+        n, d = lo.shape[1], len(self.pose)
         center = (lo + hi) / 2
-        corners = np.array([np.where(np.array(c)[:, None], hi, lo)
-                            for c in itertools.product([False, True], repeat=len(self.pose))])  # (2^d, d, n)
         ok = np.ones(n, dtype=bool)
         out_lo, out_hi, mids = [], [], []
         for k, leg in enumerate(self.legs):
+            form = self._forms[k]
             with np.errstate(invalid="ignore"):
-                m = self._float_ik(k, center)
-                spread = np.max(np.abs(np.angle(np.exp(1j * (self._float_ik(k, corners.transpose(1, 0, 2)) - m)))),
-                                axis=0)
-            delta = _WIDEN * spread + _FLOOR
+                m = np.broadcast_to(np.asarray(self._ik[k](*center), dtype=float), (n,))
+            # phi(X, m), centred form (theta = m is a point: only the pose terms count)
+            F = form(np.vstack([lo, m]), np.vstack([hi, m]), np.vstack([center, m]))
+            # Theta0: the first-order size of the root's range, |phi(X, m)| / |slope at the centre|, widened
+            g = form.gradient(np.vstack([center, m]), np.vstack([center, m]))
+            with np.errstate(invalid="ignore", divide="ignore"):
+                delta = _WIDEN * np.maximum(-F[0][0], F[1][0]) / np.abs((g[0][0, d] + g[1][0, d]) / 2) + _FLOOR
             theta0 = (m - delta, m + delta)
-            N = self._newton(k, lo, hi, m, theta0)
-            slope_ok = self._slope_sign(k, lo, hi, theta0, leg.branch)
-            # strictly inside: the root is then a C^1 function of the pose on X (implicit functions)
+            g_lo, g_hi = form.gradient(np.vstack([lo, theta0[0]]), np.vstack([hi, theta0[1]]))
+            D = (g_lo[0, d], g_hi[0, d])
+            quotient = mul((F[0][0], F[1][0]), reciprocal(D))
+            N = add((m, m), (-quotient[1], -quotient[0]))
+            # the slope has the branch's sign on X x Theta0, and N lies strictly inside Theta0 (the
+            # root is then a C^1 function of the pose on X: implicit functions)
+            slope_ok = (D[0] > 0) if leg.branch > 0 else (D[1] < 0)
             inside = (N[0] > theta0[0]) & (N[1] < theta0[1])
             ok &= np.isfinite(m) & np.isfinite(delta) & slope_ok & inside
-            out_lo.append(np.where(ok, N[0], m - delta))
-            out_hi.append(np.where(ok, N[1], m + delta))
+            out_lo.append(np.where(ok, N[0], theta0[0]))
+            out_hi.append(np.where(ok, N[1], theta0[1]))
             mids.append(m)
         return ok, np.array(out_lo).reshape(-1, n), np.array(out_hi).reshape(-1, n), np.array(mids).reshape(-1, n)
-
-    def _slope_sign(self, k, lo, hi, theta, branch):
-        s_lo, s_hi = self._slope[k](np.vstack([lo, theta[0][None]]), np.vstack([hi, theta[1][None]]))
-        return (s_lo[0] > 0) if branch > 0 else (s_hi[0] < 0)
-
-    def _newton(self, k, lo, hi, m, theta):
-        """``m - phi(X, m) / [dphi/dtheta](X, Theta0)`` (outward-rounded; meaningful when the
-        slope interval excludes 0, which the caller checks)."""
-        # phi(X, m) in the centred form (theta = m: a point, so only the pose terms count)
-        F = self._closure[k](np.vstack([lo, m[None]]), np.vstack([hi, m[None]]), np.vstack([(lo + hi) / 2, m[None]]))
-        D = self._slope[k](np.vstack([lo, theta[0][None]]), np.vstack([hi, theta[1][None]]))
-        quotient = mul((F[0][0], F[1][0]), reciprocal((D[0][0], D[1][0])))
-        with np.errstate(invalid="ignore"):
-            return add((m, m), (-quotient[1], -quotient[0]))
 
     def slopes(self, lo, hi, theta_lo, theta_hi):
         """Enclosures of ``d theta_i / d pose_j = -(dphi_i/dpose_j) / (dphi_i/dtheta_i)`` over the
         pose boxes and the crank enclosures (implicit functions; shape (n_rss, n_pose, n_boxes)):
         valid where the Newton test passed, since dphi_i/dtheta_i then keeps its sign there."""
+        d = len(self.pose)
         out_lo, out_hi = [], []
-        for k in range(len(self.legs)):
-            z_lo, z_hi = np.vstack([lo, theta_lo[k][None]]), np.vstack([hi, theta_hi[k][None]])
-            P = self._pose_slope[k](z_lo, z_hi)
-            D = self._slope[k](z_lo, z_hi)
-            inverse = reciprocal((D[0][0], D[1][0]))
-            q = mul(P, (inverse[0][None], inverse[1][None]))
+        for k, form in enumerate(self._forms):
+            g_lo, g_hi = form.gradient(np.vstack([lo, theta_lo[k][None]]), np.vstack([hi, theta_hi[k][None]]))
+            inverse = reciprocal((g_lo[0, d], g_hi[0, d]))
+            q = mul((g_lo[0, :d], g_hi[0, :d]), (inverse[0][None], inverse[1][None]))
             out_lo.append(-q[1])
             out_hi.append(-q[0])
         n = np.asarray(lo).shape[1]
-        return np.array(out_lo).reshape(-1, len(self.pose), n), np.array(out_hi).reshape(-1, len(self.pose), n)
+        return np.array(out_lo).reshape(-1, d, n), np.array(out_hi).reshape(-1, d, n)

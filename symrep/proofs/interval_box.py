@@ -208,7 +208,7 @@ def _square(values, n):
     return values.T.reshape(-1, n, n)
 
 
-def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None, implicit=None, batch=64):
+def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None, implicit=None, batch=256):
     """Prove the square ``matrix`` (sympy) non-singular at every point of ``box`` (limits as in
     :func:`certify_positive`).
 
