@@ -3,12 +3,16 @@
 interval certificates prove reachability and regularity on declared boxes and say undecided (not
 refuted) when they cannot."""
 
+from types import SimpleNamespace
+
+import numpy as np
 import pytest
 import sympy as sp
 
 from symrep.kinematics.leg_types import rotary_leg
 from symrep.kinematics.platform_closure import symbolic_platform
 from symrep.models import load_model
+from symrep.proofs.crank_enclosure import CrankEnclosure
 from symrep.proofs.interval_box import certify_positive, certify_regular
 from symrep.proofs.obligation import PROVED, UNDECIDED, discharge
 from symrep.proofs.platform_mechanism import (check_closure_regular, check_prismatic_ik, check_rotary_ik,
@@ -86,9 +90,9 @@ def test_box_result_counts_open_and_certified_boxes():
     assert proved.proved and (proved.open, proved.certified, proved.depth) == (0, 1, 0)
 
 
-def test_rotary_hexapod_regularity_is_reported_undecided_by_symrep_check(monkeypatch, capsys):
-    # The declared box needs more than the 6000-box limit (docs/parallel_mechanisms.md); a small
-    # limit reaches the same outcome in seconds: status undecided (exit 1), never error or refuted.
+def test_rotary_hexapod_regularity_stopped_by_a_box_limit_is_undecided(monkeypatch, capsys):
+    # The declared box needs about 2600 boxes (docs/parallel_mechanisms.md); a limit of 20 stops
+    # the search: status undecided (exit 1), never error or refuted.
     import json
 
     import symrep.proofs.platform_mechanism as module
@@ -107,3 +111,87 @@ def test_an_interval_search_stopped_by_its_time_limit_is_undecided():
     result = certify_positive([x], [x], [(0.0, 1.0)], max_boxes=10**9, max_seconds=0.5)
     assert not result.proved and result.stopped_by == "the time limit of 0.5 s"
     assert "stopped at the time limit of 0.5 s" in result.undecided_reason("lower bound > 0")
+
+
+def test_the_branch_root_has_the_slope_sigma_sqrt_disc():
+    # The crank enclosure takes the root whose dphi/dtheta has the branch's sign to be the IK's:
+    # at the branch's (cos, sin) the slope 2 r (a sin - b cos) is exactly sigma sqrt(disc).
+    for branch in (1, -1):
+        g = rotary_leg(branch)
+        rho2 = g.a**2 + g.b**2
+        slope = sp.diff(g.closure, g.theta).xreplace({sp.cos(g.theta): g.cos_theta / rho2,
+                                                     sp.sin(g.theta): g.sin_theta / rho2})
+        disc = g.conditions[0].expr
+        assert zero_with_radicals(slope - branch * sp.sqrt(disc)).holds
+        assert not zero_with_radicals(slope + branch * sp.sqrt(disc)).holds
+
+
+def _sub_boxes(model, fraction, count, rng):
+    box = np.array(model.ranges)
+    width = (box[:, 1] - box[:, 0]) * fraction
+    for _ in range(count):
+        lo = rng.uniform(box[:, 0], box[:, 1] - width)
+        yield lo, lo + width
+
+
+@pytest.mark.parametrize("name, fraction", [("rotary_hexapod_6rss", 1 / 4), ("hong_simulator", 1 / 16)])
+def test_crank_enclosure_contains_the_float_ik_at_random_poses(name, fraction):
+    model = load_model(name)
+    sim = symbolic_platform(model)
+    cranks = CrankEnclosure(sim)
+    ik = [sp.lambdify(list(sim.pose), leg.ik, "numpy") for leg in cranks.legs]
+    rng = np.random.default_rng(7)
+    boxes = list(_sub_boxes(model, fraction, 12, rng))
+    lo, hi = np.array([b[0] for b in boxes]).T, np.array([b[1] for b in boxes]).T
+    ok, t_lo, t_hi, _ = cranks(lo, hi)          # all sub-boxes in one vectorised call
+    # the Newton test may fail on a box (the search then bisects it), but not on most of these
+    assert ok.sum() >= 9, ok
+    for b in np.flatnonzero(ok):
+        poses = rng.uniform(lo[:, b, None], hi[:, b, None], (len(lo), 300))
+        for k, f in enumerate(ik):
+            theta = np.asarray(f(*poses), dtype=float)
+            # the IK reports in (centre - pi, centre + pi]; the enclosure is of the angle mod 2 pi
+            shift = np.round((theta - (t_lo[k, b] + t_hi[k, b]) / 2) / (2 * np.pi)) * 2 * np.pi
+            inside = (theta - shift >= t_lo[k, b]) & (theta - shift <= t_hi[k, b])
+            assert inside.all(), (name, k, lo[:, b], hi[:, b])
+            # and it is not vacuous: at most three times the range sampled (300 poses in the box)
+            assert t_hi[k, b] - t_lo[k, b] <= 3 * np.ptp(theta) + 1e-6
+
+
+def _one_leg(x_range):
+    """A planar RSS leg driving a slider x: d = (x, 1/2, 0), crank 1, rod 1 (branch -1). Its 1x1
+    A = dphi/dx = 2 (x - cos theta) vanishes where the rod is parallel to the slider's normal:
+    x = sqrt(3)/2 with the crank at -30 deg; |d| <= 2 (reach) up to x = sqrt(15)/2."""
+    x = sp.Symbol("x", real=True)
+    q = sp.Symbol("q1", real=True)
+    g = rotary_leg(-1)
+    binding = {g.a: x, g.b: sp.Rational(1, 2), g.h: 0, g.r: 1, g.s: 1}
+    leg = SimpleNamespace(type="RSS", q=q, branch=-1, closure=g.closure.xreplace({**binding, g.theta: q}),
+                          ik=g.ik(0).xreplace(binding))
+    sim = SimpleNamespace(pose=sp.Matrix([x]), legs=[leg])
+    A = sp.Matrix([[sp.diff(leg.closure, x)]])
+    cranks = CrankEnclosure(sim)
+    return cranks, certify_regular([x], A, [x_range], max_boxes=200, implicit=cranks)
+
+
+def test_a_box_with_a_singular_or_unreachable_pose_is_not_certified():
+    cranks, away = _one_leg((0.0, 0.8))
+    assert away.proved
+    # float witness of the singularity: A = 2 (x - cos theta) changes sign across sqrt(3)/2
+    f = sp.lambdify(cranks.pose + cranks.symbols, 2 * (cranks.pose[0] - sp.cos(cranks.symbols[0])))
+    ik = sp.lambdify(cranks.pose, cranks.legs[0].ik)
+    assert f(0.8, ik(0.8)) * f(0.95, ik(0.95)) < 0
+    _, across = _one_leg((0.8, 0.95))
+    assert not across.proved and across.failed_box is not None
+    # beyond sqrt(15)/2 = 1.936 the leg does not reach: no crank enclosure, never certified
+    ok, *_ = cranks(np.array([[1.9]]), np.array([[1.95]]))
+    assert not ok[0]
+    _, unreachable = _one_leg((1.9, 1.95))
+    assert not unreachable.proved
+
+
+def test_rotary_hexapod_regularity_is_proved():
+    (obligation,) = [o for o in obligations("rotary_hexapod_6rss") if o.name == "closure_regular_on_box"]
+    result = discharge(obligation)
+    assert result.status == PROVED, result.detail
+    assert "< 1 on each of" in result.detail

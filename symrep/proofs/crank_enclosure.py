@@ -31,8 +31,8 @@ import sympy as sp
 
 from symrep.algebra.interval_arrays import CentredForm, add, mul, reciprocal
 
-# Theta0 = m +- delta: the first-order range of the root times this, plus the floor
-_WIDEN = 1.5
+# Theta0 = m +- delta: the first-order range of the root times these (tried in turn), plus the floor
+_WIDEN = (1.5, 4.0)
 _FLOOR = 1e-9
 
 
@@ -69,24 +69,36 @@ class CrankEnclosure:
                 m = np.broadcast_to(np.asarray(self._ik[k](*center), dtype=float), (n,))
             # phi(X, m), centred form (theta = m is a point: only the pose terms count)
             F = form(np.vstack([lo, m]), np.vstack([hi, m]), np.vstack([center, m]))
-            # Theta0: the first-order size of the root's range, |phi(X, m)| / |slope at the centre|, widened
+            # Theta0: the first-order size of the root's range, |phi(X, m)| / |slope at the centre|,
+            # widened by the first factor of _WIDEN, then (where that fails) by the next ones
             g = form.gradient(np.vstack([center, m]), np.vstack([center, m]))
             with np.errstate(invalid="ignore", divide="ignore"):
-                delta = _WIDEN * np.maximum(-F[0][0], F[1][0]) / np.abs((g[0][0, d] + g[1][0, d]) / 2) + _FLOOR
-            theta0 = (m - delta, m + delta)
-            g_lo, g_hi = form.gradient(np.vstack([lo, theta0[0]]), np.vstack([hi, theta0[1]]))
-            D = (g_lo[0, d], g_hi[0, d])
-            quotient = mul((F[0][0], F[1][0]), reciprocal(D))
-            N = add((m, m), (-quotient[1], -quotient[0]))
-            # the slope has the branch's sign on X x Theta0, and N lies strictly inside Theta0 (the
-            # root is then a C^1 function of the pose on X: implicit functions)
-            slope_ok = (D[0] > 0) if leg.branch > 0 else (D[1] < 0)
-            inside = (N[0] > theta0[0]) & (N[1] < theta0[1])
-            ok &= np.isfinite(m) & np.isfinite(delta) & slope_ok & inside
-            out_lo.append(np.where(ok, N[0], theta0[0]))
-            out_hi.append(np.where(ok, N[1], theta0[1]))
+                size = np.maximum(-F[0][0], F[1][0]) / np.abs((g[0][0, d] + g[1][0, d]) / 2)
+            passed, N = np.zeros(n, dtype=bool), (np.full(n, -np.inf), np.full(n, np.inf))
+            for widen in _WIDEN:
+                found, trial = self._newton(form, leg.branch, lo, hi, m, F, widen * size + _FLOOR)
+                N = tuple(np.where(passed, old, new) for old, new in zip(N, trial))
+                passed |= found
+            ok &= passed & np.isfinite(m)
+            out_lo.append(N[0])
+            out_hi.append(N[1])
             mids.append(m)
         return ok, np.array(out_lo).reshape(-1, n), np.array(out_hi).reshape(-1, n), np.array(mids).reshape(-1, n)
+
+    @staticmethod
+    def _newton(form, branch, lo, hi, m, F, delta):
+        """One interval Newton step on Theta0 = m +- delta: (passed, N) per box."""
+        d = lo.shape[0]
+        theta0 = (m - delta, m + delta)
+        g_lo, g_hi = form.gradient(np.vstack([lo, theta0[0]]), np.vstack([hi, theta0[1]]))
+        D = (g_lo[0, d], g_hi[0, d])
+        quotient = mul((F[0][0], F[1][0]), reciprocal(D))
+        N = add((m, m), (-quotient[1], -quotient[0]))
+        # the slope has the branch's sign on X x Theta0, and N lies strictly inside Theta0 (the
+        # root is then a C^1 function of the pose on X: implicit functions)
+        slope_ok = (D[0] > 0) if branch > 0 else (D[1] < 0)
+        inside = (N[0] > theta0[0]) & (N[1] < theta0[1])
+        return np.isfinite(delta) & slope_ok & inside, N
 
     def slopes(self, lo, hi, theta_lo, theta_hi):
         """Enclosures of ``d theta_i / d pose_j = -(dphi_i/dpose_j) / (dphi_i/dtheta_i)`` over the

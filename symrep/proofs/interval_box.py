@@ -17,6 +17,7 @@ floats as their binary value; every operation rounds outwards.
 
 import time
 from dataclasses import dataclass
+from functools import lru_cache
 
 import mpmath
 import numpy as np
@@ -208,6 +209,12 @@ def _square(values, n):
     return values.T.reshape(-1, n, n)
 
 
+@lru_cache(maxsize=16)
+def _centred_form(symbols, entries):
+    """Compiled once per matrix (a model's Jacobian is certified by several callers)."""
+    return CentredForm(symbols, entries)
+
+
 def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None, implicit=None, batch=256):
     """Prove the square ``matrix`` (sympy) non-singular at every point of ``box`` (limits as in
     :func:`certify_positive`).
@@ -228,7 +235,7 @@ def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None, impl
     """
     n, d = matrix.shape[0], len(symbols)
     extra = list(implicit.symbols) if implicit is not None else []
-    form = CentredForm(list(symbols) + extra, list(matrix))
+    form = _centred_form(tuple(symbols) + tuple(extra), tuple(matrix))
     gamma = (n + 2) * _UNIT / (1 - (n + 2) * _UNIT)
 
     def test(boxes):

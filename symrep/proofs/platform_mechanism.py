@@ -83,13 +83,19 @@ def check_box_reachable(model):
                    f"{result.worst:.3g}")
 
 
+@lru_cache(maxsize=None)
+def _cranks(model):
+    """The compiled crank enclosures of a model (several callers certify the same model)."""
+    return CrankEnclosure(symbolic_platform(model))
+
+
 def check_closure_regular(model):
     """det A(pose, q(pose)) != 0 over the declared box, q the IK's actuator values (intervals,
     strong regularity): each RSS crank angle enters as its own interval, enclosed per box by an
     interval Newton step on its closure (:mod:`symrep.proofs.crank_enclosure`); A does not
     contain a prismatic leg's length."""
     sim = symbolic_platform(model)
-    cranks = CrankEnclosure(sim)
+    cranks = _cranks(model)
     left = sorted(str(s) for s in sim.A.free_symbols if s in set(sim.q) and s not in set(cranks.symbols))
     if left:
         return Verdict(False, "?", f"A depends on the actuators {left}, which have no enclosure", decided=False)
