@@ -1,13 +1,14 @@
-"""Certificates over a box of parameters by interval arithmetic (``mpmath.iv``) with bisection.
+"""Certificates over a box of parameters by interval arithmetic with bisection.
 
-Enclosures: :class:`Enclosure` (natural extension intersected with the mean-value form).
-
-* :func:`certify_positive`: every expression is > 0 (or >= 0) on the box.
+* :func:`certify_positive`: every expression is > 0 (or >= 0) on the box (``mpmath.iv``;
+  :class:`Enclosure`: natural extension intersected with the mean-value form).
 * :func:`certify_regular`: a square matrix of expressions is non-singular at every point of the
   box. Per sub-box, with ``[M]`` an interval enclosure of the matrix and ``C`` the (floating)
   inverse of its midpoint: ``||I - C [M]||_inf < 1`` implies every matrix in ``[M]`` is
   non-singular (``C M = I - E`` with ``||E|| < 1`` is invertible), the standard test of strong
-  regularity.
+  regularity. Enclosures vectorised over batches of boxes
+  (:mod:`symrep.algebra.interval_arrays`); the matrix may also depend on variables given
+  implicitly (the crank angles of :mod:`symrep.proofs.crank_enclosure`).
 
 A box that does not pass is bisected along its widest (scaled) side, up to ``max_boxes``; the
 result is "proved" only when every leaf passes, else "undecided" with the box that did not (never

@@ -8,7 +8,8 @@
   and this obligation is then not generated).
 * Over the model's declared pose box, by interval arithmetic (:mod:`symrep.proofs.interval_box`):
   every leg's reachability condition holds strictly (``box_reachable``), and the closure is
-  regular, det A != 0 with the IK's actuator values (``closure_regular_on_box``).
+  regular, det A != 0 with the IK's actuator values (``closure_regular_on_box``; each RSS crank
+  angle enclosed per box by an interval Newton step, :mod:`symrep.proofs.crank_enclosure`).
 * Hong's simulator: the platform-kind closure equals the closure of the ``motion_simulator`` kind
   row by row, exactly (``closure_equals_motion_simulator``).
 * The dynamics (:mod:`symrep.proofs.platform_dynamics`): M_x symmetric PSD and M_x' - 2 C_x skew
