@@ -116,15 +116,17 @@ def file_uses_libm(generated_dir, header):
 
 def uses_libm(generated_dir, function, seen=None):
     """Whether ``function``'s body calls a libm function, directly or through another generated
-    function of the manifest."""
+    function of the manifest (named in the body, or in the entry's ``calls``: a composed function
+    may call them through a static helper of its file)."""
     entries = function_entries(generated_dir)
     seen = set() if seen is None else seen
     seen.add(function)
     body = _body(Path(generated_dir), entries[function]["header"], function)
     if _LIBM.search(body):
         return True
+    calls = set(entries[function].get("calls", ()))
     return any(uses_libm(generated_dir, other, seen) for other in entries
-               if other not in seen and re.search(rf"\b{other}\(", body))
+               if other not in seen and (other in calls or re.search(rf"\b{other}\(", body)))
 
 
 def function_case(entry, steps, rng, generated_dir):
