@@ -17,6 +17,7 @@
   every invertible J_ik (exact symbolic identity).
 """
 
+import math
 from functools import lru_cache
 
 import sympy as sp
@@ -62,7 +63,16 @@ def check_rotary_frame(model, index):
 
 
 def _box(model):
-    return [tuple(r) for r in model.ranges]
+    """The declared pose box, each bound moved 4 ulp outwards: the model holds the doubles nearest
+    the file's decimals (angles through ``math.radians``, two roundings, <= 1.5 ulp), so the widened
+    box contains the box as written and a proof over it covers the declared range exactly."""
+    return [(_outward(low, -math.inf), _outward(high, math.inf)) for low, high in model.ranges]
+
+
+def _outward(value, direction, ulps=4):
+    for _ in range(ulps):
+        value = math.nextafter(value, direction)
+    return value
 
 
 def check_box_reachable(model):
