@@ -1,34 +1,30 @@
 """Certificates over a box of parameters by interval arithmetic with bisection.
 
-* :func:`certify_positive`: every expression is > 0 (or >= 0) on the box (``mpmath.iv``;
-  :class:`Enclosure`: natural extension intersected with the mean-value form).
+* :func:`certify_positive`: every expression is > 0 (or >= 0) on the box (natural extension
+  intersected with the mean-value form).
 * :func:`certify_regular`: a square matrix of expressions is non-singular at every point of the
   box. Per sub-box, with ``[M]`` an interval enclosure of the matrix and ``C`` the (floating)
   inverse of its midpoint: ``||I - C [M]||_inf < 1`` implies every matrix in ``[M]`` is
   non-singular (``C M = I - E`` with ``||E|| < 1`` is invertible), the standard test of strong
-  regularity. Enclosures vectorised over batches of boxes
-  (:mod:`symrep.algebra.interval_arrays`); the matrix may also depend on variables given
-  implicitly (the crank angles of :mod:`symrep.proofs.crank_enclosure`).
+  regularity. The matrix may also depend on variables given implicitly (the crank angles of
+  :mod:`symrep.proofs.crank_enclosure`).
+
+Both evaluate their enclosures vectorised over batches of boxes, outward-rounded in doubles
+(:mod:`symrep.algebra.interval_arrays`).
 
 A box that does not pass is bisected along its widest (scaled) side, up to ``max_boxes``; the
 result is "proved" only when every leaf passes, else "undecided" with the box that did not (never
-"refuted": an enclosure that fails proves nothing). Rationals are evaluated as exact intervals,
-floats as their binary value; every operation rounds outwards.
+"refuted": an enclosure that fails proves nothing). Rationals enter as the doubles around their
+exact value, floats as their binary value; every operation rounds outwards.
 """
 
 import time
 from dataclasses import dataclass
 from functools import lru_cache
 
-import mpmath
 import numpy as np
-import sympy as sp
-from mpmath import iv
 
 from symrep.algebra.interval_arrays import CentredForm, add, mul
-
-_NAMESPACE = {"sin": iv.sin, "cos": iv.cos, "sqrt": iv.sqrt, "atan2": None,
-              "mpf": lambda value: iv.mpf(mpmath.mpf(value) if isinstance(value, tuple) else value)}
 
 
 @dataclass
@@ -55,46 +51,6 @@ class BoxResult:
                 f"{self.failed_box}")
 
 
-def interval_function(symbols, expressions):
-    """Compile ``expressions`` (list) of ``symbols`` for interval evaluation."""
-    return sp.lambdify(list(symbols), list(expressions), modules=[_NAMESPACE, "mpmath"], cse=True)
-
-
-class Enclosure:
-    """Interval enclosures of ``expressions`` over boxes: the intersection of the natural
-    extension and the mean-value form ``f(c) + sum_j [df/dx_j](box) (x_j - c_j)`` (second order in
-    the box width, so far fewer boxes in several dimensions). ``None`` when an operation is
-    undefined on the box (e.g. sqrt of an interval reaching below 0): the caller bisects."""
-
-    def __init__(self, symbols, expressions, mean_value=True):
-        symbols, expressions = list(symbols), list(expressions)
-        self._n, self._m = len(symbols), len(expressions)
-        self._natural = interval_function(symbols, expressions)
-        self._gradient = None
-        if mean_value:
-            self._gradient = interval_function(symbols, [sp.diff(e, x) for e in expressions for x in symbols])
-
-    def __call__(self, box):
-        intervals = _intervals(box)
-        center = [(lo + hi) / 2 for lo, hi in box]
-        try:
-            natural = self._natural(*intervals)
-            if self._gradient is None:
-                return natural
-            at_center = self._natural(*[iv.mpf(c) for c in center])
-            slopes = self._gradient(*intervals)
-        except (ValueError, ZeroDivisionError, ArithmeticError):
-            return None
-        result = []
-        for i in range(self._m):
-            mean = at_center[i] + sum((slopes[i * self._n + j] * (intervals[j] - center[j]) for j in range(self._n)),
-                                      iv.mpf(0))
-            lo = max(mpmath.mpf(natural[i].a), mpmath.mpf(mean.a))
-            hi = min(mpmath.mpf(natural[i].b), mpmath.mpf(mean.b))
-            result.append(iv.mpf([lo, hi]))
-        return result
-
-
 def _split(box, scale):
     widths = [(hi - lo) / s for (lo, hi), s in zip(box, scale)]
     k = int(np.argmax(widths))
@@ -105,11 +61,7 @@ def _split(box, scale):
     return tuple(left), tuple(right)
 
 
-def _intervals(box):
-    return [iv.mpf([lo, hi]) for lo, hi in box]
-
-
-def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000, max_seconds=None):
+def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000, max_seconds=None, batch=256):
     """Prove ``e > 0`` (``>= 0`` unless strict) on ``box`` for every expression.
 
     Parameters
@@ -120,19 +72,24 @@ def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000, max
         One interval per symbol (floats; taken as exact binary values).
     max_boxes, max_seconds : int, float or None
         Limits of the search (boxes examined, wall time); past one the result is undecided.
+    batch : int
+        Boxes tested per vectorised call.
+
+    Each expression's lower bound on a sub-box is the larger of its natural interval extension
+    and its mean-value form ``f(c) + sum_j [df/dx_j](box) (x_j - c_j)`` (second order in the box
+    width), both outward-rounded (:class:`symrep.algebra.interval_arrays.CentredForm`).
     """
-    fn = Enclosure(symbols, expressions)
+    form = _centred_form(tuple(symbols), tuple(expressions))
 
-    def test(current):
-        values = fn(current)
-        if values is None:
-            return None
-        lows = [float(mpmath.mpf(v.a)) for v in values]
-        if all((lo > 0) if strict else (lo >= 0) for lo in lows):
-            return min(lows)
-        return None
+    def test(boxes):
+        bounds = np.array(boxes, dtype=float)              # (boxes, d, 2)
+        lo, hi = bounds[..., 0].T, bounds[..., 1].T        # (d, boxes)
+        with np.errstate(invalid="ignore", over="ignore"):   # NaN / inf: the box fails
+            lows = form(lo, hi, (lo + hi) / 2)[0].min(axis=0)
+        passed = np.isfinite(lows) & ((lows > 0) if strict else (lows >= 0))
+        return [float(v) if good else None for v, good in zip(lows, passed)]
 
-    return _bisect(box, lambda boxes: [test(b) for b in boxes], max_boxes, min, float("inf"), max_seconds)
+    return _bisect(box, test, max_boxes, min, float("inf"), max_seconds, batch)
 
 
 def _bisect(box, test, max_boxes, combine, start, max_seconds=None, batch=1):
