@@ -151,6 +151,13 @@ def _dot(a, b):
     return sum((x * y for x, y in zip(a, b)), sp.Integer(0))
 
 
+def actuator_friction(model, q_dot):
+    """Per leg, the joint-side friction ``tau_f = F_c sign(q') + F_v q'`` at the actuator rates
+    ``q_dot`` (a column), with the model's coefficients as exact rationals."""
+    coefficients = [(exact(leg.friction.coulomb), exact(leg.friction.viscous)) for leg in model.legs]
+    return friction_torque(q_dot, coefficients)
+
+
 def _ik_prismatic(program, leg, d, closed_form, index):
     # The generic leg's closure, IK and stroke conditions, with its d.d bound to one program value.
     g = prismatic_leg()
@@ -317,8 +324,7 @@ def derive_platform_dynamics(model, closed_form=True):
     gravity = exact_vector(model.gravity)
     g = [program.let(-sum((m * _dot([jacobian_of[id(pos)][r][j] for r in range(3)], gravity)
                           for m, pos in gravity_points if m != 0), sp.Integer(0))) for j in range(n)]
-    coefficients = [(exact(leg.friction.coulomb), exact(leg.friction.viscous)) for leg in model.legs]
-    friction = program.lets(list(friction_torque(sp.Matrix(qdot), coefficients)))
+    friction = program.lets(list(actuator_friction(model, sp.Matrix(qdot))))
     return PlatformDynamics(model, program, x, xd, actuators, J, bias, qdot, M, Cx, g, friction, terms,
                             conditions, closed_form)
 

@@ -51,6 +51,12 @@ class BoxResult:
                 f"{self.failed_box}")
 
 
+def _bounds(boxes):
+    """Lower and upper bounds of a list of boxes (each d pairs) as arrays of shape (d, boxes)."""
+    bounds = np.array(boxes, dtype=float)   # (boxes, d, 2)
+    return bounds[..., 0].T, bounds[..., 1].T
+
+
 def _split(box, scale):
     widths = [(hi - lo) / s for (lo, hi), s in zip(box, scale)]
     k = int(np.argmax(widths))
@@ -81,11 +87,10 @@ def certify_positive(symbols, expressions, box, strict=True, max_boxes=4000, max
     """
     form = _centred_form(tuple(symbols), tuple(expressions))
 
+    @np.errstate(invalid="ignore", over="ignore")   # NaN / inf bounds: the box fails
     def test(boxes):
-        bounds = np.array(boxes, dtype=float)              # (boxes, d, 2)
-        lo, hi = bounds[..., 0].T, bounds[..., 1].T        # (d, boxes)
-        with np.errstate(invalid="ignore", over="ignore"):   # NaN / inf: the box fails
-            lows = form(lo, hi, (lo + hi) / 2)[0].min(axis=0)
+        lo, hi = _bounds(boxes)
+        lows = form(lo, hi, (lo + hi) / 2)[0].min(axis=0)
         passed = np.isfinite(lows) & ((lows > 0) if strict else (lows >= 0))
         return [float(v) if good else None for v, good in zip(lows, passed)]
 
@@ -196,13 +201,9 @@ def certify_regular(symbols, matrix, box, max_boxes=4000, max_seconds=None, impl
     form = _centred_form(tuple(symbols) + tuple(extra), tuple(matrix))
     gamma = (n + 2) * _UNIT / (1 - (n + 2) * _UNIT)
 
+    @np.errstate(invalid="ignore", over="ignore")   # NaN / inf bounds: the box fails, see below
     def test(boxes):
-        with np.errstate(invalid="ignore", over="ignore"):   # NaN / inf: the box fails, see below
-            return _test(boxes)
-
-    def _test(boxes):
-        bounds = np.array(boxes, dtype=float)              # (boxes, d, 2)
-        lo, hi = bounds[..., 0].T, bounds[..., 1].T        # (d, boxes)
+        lo, hi = _bounds(boxes)
         center = (lo + hi) / 2
         ok = np.ones(lo.shape[1], dtype=bool)
         z_lo, z_hi, c_lo, c_hi = lo, hi, center, center

@@ -20,10 +20,9 @@ from symrep.codegen.manifest import spec_entry
 from symrep.codegen.templates import render
 from symrep.codegen.unit import EmitUnit
 from symrep.codegen.units.serial_chain import origin_of
-from symrep.kinematics.platform_closure import exact, symbolic_platform
+from symrep.kinematics.platform_closure import symbolic_platform
 from symrep.kinematics.platform_ik import ik
-from symrep.mechanics.friction import friction_torque
-from symrep.mechanics.platform_dynamics import derive_platform_dynamics
+from symrep.mechanics.platform_dynamics import actuator_friction, derive_platform_dynamics
 from symrep.models import load_model
 from symrep.models.platform_mechanism import CONVENTIONS
 
@@ -259,12 +258,11 @@ def platform_dynamics_functions(model):
          Port("q_acc_bias", matrix(dyn.bias), "rad/s^2 or m/s^2", "J_ik' x'")),
         program, conditions)
     q_dot = sp.Matrix(sp.symbols(f"q_dot1:{n + 1}", real=True))
-    coefficients = [(exact(leg.friction.coulomb), exact(leg.friction.viscous)) for leg in model.legs]
     specs[f"{p}_friction"] = FunctionSpec(
         f"{p}_friction", model.name,
         "Actuator friction tau_f = F_c sign(q') + F_v q' per leg, joint side (the tau_f(J_ik x') of the dynamics).",
         (Port("q_dot", q_dot, "rad/s or m/s", "actuator rates q'", tuple([0.0] * n)),),
-        (Port("tau_f", friction_torque(q_dot, coefficients), "N m or N", "friction force per leg, joint side"),))
+        (Port("tau_f", actuator_friction(model, q_dot), "N m or N", "friction force per leg, joint side"),))
     # The inverse and forward dynamics as whole programs: the definition (the CasADi files, and the
     # reference of the composed C in the tests); the C calls the three functions above instead.
     tau_out, pivots = dyn.inverse_dynamics(list(acc))
